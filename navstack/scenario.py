@@ -1,0 +1,132 @@
+"""A unicycle run on a map: the thesis's parameters as defaults, built into one call.
+
+:class:`RunSpec` gathers what the CLI and the experiments vary (law, seed, disturbance,
+sensor, time step); :func:`run_unicycle` builds the world, robot, sensor and controller
+from a :class:`~navstack.world.MapSpec` and calls :func:`~navstack.sim.simulate`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from navstack.control.guard import GuardConfig
+from navstack.control.laws import make_law
+from navstack.control.shared import FeedForward, SharedController, SharedControllerConfig
+from navstack.errors import ConfigError
+from navstack.robots.unicycle import Disturbance, Unicycle, UnicycleConfig, UnicycleState
+from navstack.sensors.range_sensor import RangeSensor, RangeSensorConfig
+from navstack.sim.result import SimResult
+from navstack.sim.simulate import SimConfig, simulate
+from navstack.world.fcl_world import World
+from navstack.world.spec import MapSpec
+
+
+def thesis_disturbance(law: str, bound: float = 0.03) -> Disturbance:
+    """Disturbance of thesis section 3.1 for a law.
+
+    The sensor-noise law is run with ``|δ_1|, |δ_2|, |δ_3| <= bound``; the input-disturbance
+    law with ``|δ_1|, |δ_3| <= bound`` and ``δ_2 = 0`` (inputs have no lateral part).
+    """
+    lateral = bound if law == "sensor_noise" else 0.0
+    return Disturbance(forward=bound, lateral=lateral, angular=bound)
+
+
+@dataclass(frozen=True, kw_only=True)
+class RunSpec:
+    """What a unicycle run varies; defaults are the thesis's Fig 3.1/3.2 settings.
+
+    Attributes
+    ----------
+    law : str
+        ``"saturation"`` (2.25) or ``"sensor_noise"`` (2.19).
+    seed : int
+        Seed of the run's ``numpy.random.Generator``.
+    disturbance_bound : float
+        Bound of each disturbance component, m/s or rad/s (thesis: 0.03).
+    sensor_range : float
+        Sensing range, m.
+    sensor_noise : float
+        Bound on the sensor's closest-point error, m.
+    feedforward : {"goal", "target", "none"}
+        Source of ν_d, ω_d.
+    guard : bool
+        Whether the discrete-time safety guard is on.
+    hysteresis : float
+        Switch hysteresis, m.
+    sim : SimConfig
+        Time step, duration and tolerances.
+    robot : UnicycleConfig
+        Physical velocity limits.
+    """
+
+    law: str = "saturation"
+    seed: int = 0
+    disturbance_bound: float = 0.03
+    sensor_range: float = 3.0
+    sensor_noise: float = 0.0
+    feedforward: FeedForward = "goal"
+    guard: bool = True
+    hysteresis: float = 0.1
+    sim: SimConfig = field(default_factory=SimConfig)
+    robot: UnicycleConfig = field(default_factory=UnicycleConfig)
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.disturbance_bound) and self.disturbance_bound >= 0):
+            raise ConfigError(f"disturbance bound must be >= 0, got {self.disturbance_bound}")
+
+
+def build_controller(spec: MapSpec, run: RunSpec) -> SharedController:
+    """The shared controller for a map and a run spec."""
+    dist = thesis_disturbance(run.law, run.disturbance_bound)
+    guard = GuardConfig(
+        enabled=run.guard,
+        forward_bound=dist.forward,
+        lateral_bound=dist.lateral,
+        angular_bound=dist.angular,
+        noise_bound=run.sensor_noise,
+    )
+    cfg = SharedControllerConfig(
+        radius=spec.robot_radius,
+        hysteresis=run.hysteresis,
+        feedforward=run.feedforward,
+        v_limit=run.robot.v_limit,
+        omega_limit=run.robot.omega_limit,
+        guard=guard,
+    )
+    return SharedController(make_law(run.law), cfg)
+
+
+def run_unicycle(spec: MapSpec, run: RunSpec | None = None) -> SimResult:
+    """Simulate the shared controller on a 2-D map, the goal fed straight to it.
+
+    Parameters
+    ----------
+    spec : MapSpec
+        A 2-D map; the simulated world holds its static and unplanned obstacles.
+    run : RunSpec, optional
+        Law, seed and the rest; thesis defaults if omitted.
+
+    Returns
+    -------
+    SimResult
+        The run.
+    """
+    run = run or RunSpec()
+    if spec.dim != 2:
+        raise ConfigError(f"map {spec.name!r} is {spec.dim}-D; the unicycle needs a 2-D map")
+    world = World.from_map(spec, include_unplanned=True)
+    rng = np.random.default_rng(run.seed)
+    return simulate(
+        world=world,
+        robot=Unicycle(run.robot),
+        controller=build_controller(spec, run),
+        sensor=RangeSensor(RangeSensorConfig(range=run.sensor_range, noise_bound=run.sensor_noise)),
+        start=UnicycleState(spec.start[0], spec.start[1], spec.start_heading),
+        goal=spec.goal,
+        disturbance=thesis_disturbance(run.law, run.disturbance_bound),
+        rng=rng,
+        config=run.sim,
+    )

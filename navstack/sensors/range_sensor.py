@@ -1,0 +1,122 @@
+"""Omnidirectional range sensor over FCL distance queries."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from navstack.errors import ConfigError
+from navstack.world.fcl_world import Clearance, World
+
+
+class Detection(NamedTuple):
+    """One sensed obstacle piece.
+
+    Attributes
+    ----------
+    point : tuple of float, shape (dim,)
+        Measured closest point on the obstacle surface, world frame, m (``p_o`` of (2.2)).
+    distance : float
+        Measured distance from the robot centre to ``point``, m (``d_o``).
+    obstacle_id : str
+        Id of the obstacle.
+    piece : int
+        Convex piece index within the obstacle.
+    """
+
+    point: tuple[float, ...]
+    distance: float
+    obstacle_id: str
+    piece: int
+
+
+class SensorReading(NamedTuple):
+    """What one call of :meth:`RangeSensor.sense` returns.
+
+    Attributes
+    ----------
+    detections : tuple of Detection
+        What the controller may see, nearest first.
+    exact : tuple of Clearance
+        Noiseless values of the same pieces, for metrics only.
+    """
+
+    detections: tuple[Detection, ...]
+    exact: tuple[Clearance, ...]
+
+
+@dataclass(frozen=True, kw_only=True)
+class RangeSensorConfig:
+    """Range sensor settings.
+
+    Attributes
+    ----------
+    range : float
+        Sensing range, m (> 0): obstacle pieces whose surface is within it are detected.
+    noise_bound : float
+        Bound on the measurement error of each closest point, m (>= 0): the measured point
+        is the true one plus a vector drawn uniformly from the disc (ball in 3-D) of this
+        radius. 0 gives exact measurements.
+    """
+
+    range: float = 3.0
+    noise_bound: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.range) and self.range > 0):
+            raise ConfigError(f"sensor range must be a positive number of metres, got {self.range}")
+        if not (math.isfinite(self.noise_bound) and self.noise_bound >= 0):
+            raise ConfigError(f"sensor noise_bound must be >= 0 m, got {self.noise_bound}")
+
+
+class RangeSensor:
+    """Detects every obstacle piece within range through FCL distance queries.
+
+    Parameters
+    ----------
+    config : RangeSensorConfig
+        Range and noise.
+    """
+
+    def __init__(self, config: RangeSensorConfig | None = None) -> None:
+        self.config = config or RangeSensorConfig()
+
+    def sense(
+        self, world: World, position: tuple[float, ...], rng: np.random.Generator | None = None
+    ) -> SensorReading:
+        """Detect the obstacles around ``position``.
+
+        Parameters
+        ----------
+        world : World
+            The world the robot moves in (static and unplanned obstacles).
+        position : tuple of float, shape (dim,)
+            Robot centre, m.
+        rng : numpy.random.Generator, optional
+            Source of measurement noise; required when ``noise_bound > 0``.
+
+        Returns
+        -------
+        SensorReading
+            Detections (noisy) and the exact values, nearest first.
+        """
+        exact = tuple(world.within(position, self.config.range))
+        eta = self.config.noise_bound
+        if eta == 0.0 or not exact:
+            dets = tuple(Detection(c.point, c.distance, c.obstacle_id, c.piece) for c in exact)
+            return SensorReading(dets, exact)
+        if rng is None:
+            raise ConfigError("a noisy sensor needs a numpy.random.Generator")
+        dim = len(position)
+        out = []
+        for c in exact:
+            v = rng.normal(size=dim)
+            v *= eta * rng.uniform() ** (1.0 / dim) / max(float(np.linalg.norm(v)), 1e-300)
+            pt = tuple(float(a + b) for a, b in zip(c.point, v, strict=True))
+            d = math.dist(pt, position)
+            out.append(Detection(pt, d, c.obstacle_id, c.piece))
+        out.sort(key=lambda det: det.distance)
+        return SensorReading(tuple(out), exact)

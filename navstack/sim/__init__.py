@@ -1,0 +1,20 @@
+"""Simulation: :func:`simulate`, exit statuses, per-tick results and metrics.
+
+Contract: ``simulate(...)`` is one fixed-step loop (sense, goal, control, record, check exit,
+integrate) that returns a :class:`SimResult`; it draws every random number from the
+``numpy.random.Generator`` it is given, so a run is reproduced by its seed. It writes no files
+and draws nothing.
+"""
+
+from navstack.sim.result import ExitStatus, RunMetrics, SimResult
+from navstack.sim.simulate import GoalSource, SimConfig, StaticGoal, simulate
+
+__all__ = [
+    "ExitStatus",
+    "GoalSource",
+    "RunMetrics",
+    "SimConfig",
+    "SimResult",
+    "StaticGoal",
+    "simulate",
+]

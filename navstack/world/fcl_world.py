@@ -1,0 +1,390 @@
+"""Obstacle geometry held in FCL, with the queries planning, sensing and simulation need.
+
+Contract
+--------
+- A :class:`World` holds a set of obstacles as FCL collision objects in one broad-phase
+  manager (``DynamicAABBTreeCollisionManager``). It is built once and never mutated.
+- 2-D maps are embedded in 3-D: every 2-D shape is a vertical prism spanning
+  ``z in [-SLAB/2, SLAB/2]`` and every query is made at ``z = 0``, so 3-D distance equals
+  2-D distance. Circles are FCL cylinders, boxes are FCL boxes, polygons are split into
+  convex pieces, each a triangle-mesh prism with its vertices in world coordinates (so FCL's
+  mesh nearest points, which are reported in the mesh's local frame, are world points).
+- Every query returns world coordinates of the map's dimension (shape ``(dim,)``).
+- Distances are exact to ~1e-12 m for every supported shape outside obstacles (FCL's
+  Box/Cylinder/Sphere/mesh distance paths; no GJK on convex hulls). Inside an obstacle the
+  signed distance and the nearest surface point are computed analytically from the shape.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import fcl
+import numpy as np
+import shapely
+from numpy.typing import NDArray
+from shapely.geometry import Point as ShapelyPoint
+
+from navstack.world.convex import Ring, convex_pieces
+from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere
+from navstack.world.spec import MapSpec
+
+SLAB = 10.0
+"""Height of the prisms that stand for 2-D shapes, m (queries are made at mid-height)."""
+
+_QUERY_RADIUS = 1e-3
+"""Radius of the small sphere used as a point query, m (added back to every distance)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Clearance:
+    """Distance from a query point to one obstacle (or obstacle piece).
+
+    Attributes
+    ----------
+    distance : float
+        Distance from the query point to the obstacle surface, m; negative inside.
+    point : tuple of float, shape (dim,)
+        Nearest point on the obstacle surface, world frame, m.
+    obstacle_id : str
+        Id of the obstacle the point belongs to.
+    piece : int
+        Index of the convex piece within that obstacle (0 for everything but split polygons).
+    """
+
+    distance: float
+    point: tuple[float, ...]
+    obstacle_id: str
+    piece: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class _Piece:
+    obstacle: Obstacle
+    piece: int
+    geom: object  # kept referenced: FCL results name the piece by its geometry's identity
+    obj: fcl.CollisionObject
+
+
+def _rz(yaw: float) -> NDArray[np.float64]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _prism_mesh(ring: Ring) -> fcl.BVHModel:
+    """Triangle-mesh prism of a convex counter-clockwise ring, world coordinates."""
+    n = len(ring)
+    lo, hi = -SLAB / 2.0, SLAB / 2.0
+    verts = np.array([(x, y, lo) for x, y in ring] + [(x, y, hi) for x, y in ring], dtype=float)
+    tris: list[tuple[int, int, int]] = []
+    for i in range(1, n - 1):
+        tris.append((0, i + 1, i))  # bottom, facing -z
+        tris.append((n, n + i, n + i + 1))  # top, facing +z
+    for i in range(n):
+        j = (i + 1) % n
+        tris.append((i, j, n + j))
+        tris.append((i, n + j, n + i))
+    model = fcl.BVHModel()
+    model.beginModel(len(verts), len(tris))
+    model.addSubModel(verts, np.array(tris, dtype=np.int64))
+    model.endModel()
+    return model
+
+
+def _fcl_geometries(ob: Obstacle, dim: int) -> list[tuple[object, fcl.Transform]]:
+    """FCL geometries and placements for one obstacle (several for a non-convex polygon)."""
+    if isinstance(ob, Circle):
+        tf = fcl.Transform(np.array([ob.center[0], ob.center[1], 0.0]))
+        return [(fcl.Cylinder(ob.radius, SLAB), tf)]
+    if isinstance(ob, Sphere):
+        return [(fcl.Sphere(ob.radius), fcl.Transform(np.array(ob.center, dtype=float)))]
+    if isinstance(ob, Box):
+        if dim == 2:
+            geom = fcl.Box(ob.size[0], ob.size[1], SLAB)
+            tf = fcl.Transform(_rz(ob.yaw), np.array([ob.center[0], ob.center[1], 0.0]))
+        else:
+            geom = fcl.Box(*ob.size)
+            tf = fcl.Transform(ob.rotation(), np.array(ob.center, dtype=float))
+        return [(geom, tf)]
+    if isinstance(ob, Polygon):
+        return [(_prism_mesh(r), fcl.Transform()) for r in convex_pieces(list(ob.vertices))]
+    raise TypeError(f"unsupported obstacle type {type(ob).__name__}")
+
+
+def signed_distance(ob: Obstacle, p: Sequence[float]) -> tuple[float, tuple[float, ...]]:
+    """Exact signed distance from ``p`` to an obstacle surface and the nearest surface point.
+
+    Analytic (no FCL); used inside obstacles, where FCL's unsigned query only reports overlap,
+    and as the reference in tests.
+
+    Parameters
+    ----------
+    ob : Obstacle
+        The obstacle.
+    p : sequence of float, shape (dim,)
+        Query point, m.
+
+    Returns
+    -------
+    distance : float
+        Signed distance, m (negative inside).
+    point : tuple of float, shape (dim,)
+        Nearest point on the surface, m.
+    """
+    q = np.asarray(p, dtype=float)
+    if isinstance(ob, Circle | Sphere):
+        c = np.asarray(ob.center, dtype=float)
+        v = q - c
+        n = float(np.linalg.norm(v))
+        u = v / n if n > 0 else np.eye(len(c))[0]
+        return n - ob.radius, tuple(float(x) for x in c + ob.radius * u)
+    if isinstance(ob, Box):
+        dim = len(ob.center)
+        rot = ob.rotation()[:dim, :dim] if dim == 3 else _rz(ob.yaw)[:2, :2]
+        half = np.asarray(ob.size, dtype=float) / 2.0
+        local = rot.T @ (q - np.asarray(ob.center, dtype=float))
+        outside = np.maximum(np.abs(local) - half, 0.0)
+        if np.any(outside > 0):
+            near = np.clip(local, -half, half)
+            d = float(np.linalg.norm(outside))
+        else:  # inside: push out through the nearest face
+            gaps = half - np.abs(local)
+            k = int(np.argmin(gaps))
+            near = local.copy()
+            near[k] = math.copysign(half[k], local[k]) if local[k] != 0 else half[k]
+            d = -float(gaps[k])
+        world = rot @ near + np.asarray(ob.center, dtype=float)
+        return d, tuple(float(x) for x in world)
+    if isinstance(ob, Polygon):
+        poly = shapely.Polygon(ob.vertices)
+        pt = ShapelyPoint(float(q[0]), float(q[1]))
+        near_pt = shapely.shortest_line(pt, poly.exterior).coords[1]
+        d = float(poly.exterior.distance(pt))
+        return (-d if poly.contains(pt) else d), (float(near_pt[0]), float(near_pt[1]))
+    raise TypeError(f"unsupported obstacle type {type(ob).__name__}")
+
+
+class World:
+    """Obstacles in an FCL broad-phase manager, with distance and validity queries.
+
+    Parameters
+    ----------
+    obstacles : sequence of Obstacle
+        The obstacles this world holds (ids must be unique).
+    dim : int
+        2 or 3.
+    bounds_low, bounds_high : sequence of float, shape (dim,), optional
+        Workspace bounds, m; points outside them are invalid. Unbounded if omitted.
+
+    Examples
+    --------
+    >>> from navstack.world.shapes import Circle
+    >>> w = World([Circle(id="c", center=(0.0, 0.0), radius=1.0)], dim=2)
+    >>> round(w.clearance((3.0, 0.0)).distance, 9)
+    2.0
+    """
+
+    def __init__(
+        self,
+        obstacles: Sequence[Obstacle],
+        dim: int,
+        bounds_low: Sequence[float] | None = None,
+        bounds_high: Sequence[float] | None = None,
+    ) -> None:
+        if dim not in (2, 3):
+            raise ValueError(f"dim must be 2 or 3, got {dim}")
+        self.dim = dim
+        self.obstacles: tuple[Obstacle, ...] = tuple(obstacles)
+        self.bounds_low = tuple(bounds_low) if bounds_low is not None else None
+        self.bounds_high = tuple(bounds_high) if bounds_high is not None else None
+        self._pieces: list[_Piece] = []
+        self._by_geom: dict[int, _Piece] = {}
+        for ob in self.obstacles:
+            if ob.dim != dim:
+                raise ValueError(f"obstacle {ob.id!r} is {ob.dim}-D but the world is {dim}-D")
+            for k, (geom, tf) in enumerate(_fcl_geometries(ob, dim)):
+                piece = _Piece(ob, k, geom, fcl.CollisionObject(geom, tf))
+                self._pieces.append(piece)
+                self._by_geom[id(geom)] = piece
+        self._manager = fcl.DynamicAABBTreeCollisionManager()
+        if self._pieces:
+            self._manager.registerObjects([p.obj for p in self._pieces])
+        self._manager.setup()
+        self._query = fcl.CollisionObject(fcl.Sphere(_QUERY_RADIUS))
+        self._dist_req = fcl.DistanceRequest(enable_nearest_points=True)
+
+    # -- construction -------------------------------------------------------------------------
+
+    @classmethod
+    def from_map(cls, spec: MapSpec, *, include_unplanned: bool = False) -> World:
+        """The world of a map.
+
+        Parameters
+        ----------
+        spec : MapSpec
+            The map.
+        include_unplanned : bool
+            False (default): static obstacles only, the planner's world. True: static and
+            unplanned obstacles, the world the robot actually moves in (the sensor's).
+        """
+        obs = spec.all_obstacles if include_unplanned else spec.obstacles
+        return cls(obs, spec.dim, spec.bounds_low, spec.bounds_high)
+
+    @property
+    def obstacle_ids(self) -> tuple[str, ...]:
+        """Ids of the obstacles held, in order."""
+        return tuple(o.id for o in self.obstacles)
+
+    @property
+    def num_pieces(self) -> int:
+        """Number of FCL collision objects (convex pieces) held."""
+        return len(self._pieces)
+
+    # -- helpers ------------------------------------------------------------------------------
+
+    def _place(self, obj: fcl.CollisionObject, p: Sequence[float]) -> None:
+        if self.dim == 2:
+            obj.setTranslation(np.array([p[0], p[1], 0.0]))
+        else:
+            obj.setTranslation(np.array([p[0], p[1], p[2]], dtype=float))
+
+    def _piece_of(self, geom: object) -> _Piece:
+        return self._by_geom[id(geom)]
+
+    def _from_result(self, piece: _Piece, d: float, near: NDArray[np.float64], p: Sequence[float]
+                     ) -> Clearance:
+        if d < 0.0:  # the query sphere overlaps: fall back to the exact analytic value
+            sd, pt = signed_distance(piece.obstacle, p)
+            return Clearance(sd, pt, piece.obstacle.id, piece.piece)
+        pt = tuple(float(near[i]) for i in range(self.dim))
+        return Clearance(d + _QUERY_RADIUS, pt, piece.obstacle.id, piece.piece)
+
+    # -- queries ------------------------------------------------------------------------------
+
+    def in_bounds(self, p: Sequence[float]) -> bool:
+        """Whether ``p`` (shape (dim,), m) lies inside the workspace bounds (closed box)."""
+        if self.bounds_low is None or self.bounds_high is None:
+            return True
+        return all(
+            lo <= x <= hi for x, lo, hi in zip(p, self.bounds_low, self.bounds_high, strict=False)
+        )
+
+    def clearance(self, p: Sequence[float]) -> Clearance | None:
+        """Nearest obstacle surface to ``p`` through one broad-phase distance query.
+
+        Parameters
+        ----------
+        p : sequence of float, shape (dim,)
+            Query point, m.
+
+        Returns
+        -------
+        Clearance or None
+            Distance (negative inside an obstacle), nearest surface point and obstacle id;
+            None if the world holds no obstacle.
+        """
+        if not self._pieces:
+            return None
+        self._place(self._query, p)
+        data = fcl.DistanceData(self._dist_req, fcl.DistanceResult())
+        self._manager.distance(self._query, data, fcl.defaultDistanceCallback)
+        res = data.result
+        d = float(res.min_distance)
+        if d < 0.0:  # overlap: unsigned FCL gives no id; find it among the pieces exactly
+            return min(self.within(p, 0.0), key=lambda c: c.distance)
+        return self._from_result(self._piece_of(res.o1), d, res.nearest_points[0], p)
+
+    def within(self, p: Sequence[float], distance: float) -> list[Clearance]:
+        """Every obstacle piece whose surface is at most ``distance`` from ``p``.
+
+        Broad phase: the manager's AABB tree against a sphere of radius ``distance``; narrow
+        phase: one exact distance per candidate piece.
+
+        Parameters
+        ----------
+        p : sequence of float, shape (dim,)
+            Query point, m.
+        distance : float
+            Range, m (>= 0).
+
+        Returns
+        -------
+        list of Clearance
+            One entry per convex piece in range (a split polygon can give several), sorted by
+            distance.
+        """
+        if not self._pieces:
+            return []
+        probe = fcl.CollisionObject(fcl.Sphere(max(distance, _QUERY_RADIUS)))
+        self._place(probe, p)
+        self._place(self._query, p)
+        found: list[Clearance] = []
+        req = self._dist_req
+        query = self._query
+
+        def callback(o1: fcl.CollisionObject, o2: fcl.CollisionObject, _: object) -> bool:
+            res = fcl.DistanceResult()
+            d = fcl.distance(o1, query, req, res)
+            c = self._from_result(self._piece_of(res.o1), float(d), res.nearest_points[0], p)
+            if c.distance <= distance:
+                found.append(c)
+            return False
+
+        data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
+        self._manager.collide(probe, data, callback)
+        found.sort(key=lambda c: c.distance)
+        return found
+
+    def is_valid(self, p: Sequence[float], radius: float = 0.0) -> bool:
+        """Whether a ball of ``radius`` (m) at ``p`` (m) is in bounds and touches no obstacle."""
+        if not self.in_bounds(p):
+            return False
+        if not self._pieces:
+            return True
+        probe = fcl.CollisionObject(fcl.Sphere(max(radius, 1e-9)))
+        self._place(probe, p)
+        data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
+        self._manager.collide(probe, data, fcl.defaultCollisionCallback)
+        return not bool(data.result.is_collision)
+
+    def segment_valid(self, a: Sequence[float], b: Sequence[float], radius: float = 0.0) -> bool:
+        """Whether the capsule of ``radius`` around segment ``a``-``b`` is free and in bounds.
+
+        Exact (an FCL capsule swept along the segment), not sampled.
+
+        Parameters
+        ----------
+        a, b : sequence of float, shape (dim,)
+            Segment end points, m.
+        radius : float
+            Robot radius, m.
+        """
+        if not (self.in_bounds(a) and self.in_bounds(b)):
+            return False  # the bounds are a box, so both ends inside means the segment is
+        pa = np.array([*a, 0.0][:3] if self.dim == 2 else a, dtype=float)
+        pb = np.array([*b, 0.0][:3] if self.dim == 2 else b, dtype=float)
+        axis = pb - pa
+        length = float(np.linalg.norm(axis))
+        if length < 1e-12:
+            return self.is_valid(a, radius)
+        if not self._pieces:
+            return True
+        tf = fcl.Transform(_rotation_z_to(axis / length), (pa + pb) / 2.0)
+        capsule = fcl.CollisionObject(fcl.Capsule(max(radius, 1e-9), length), tf)
+        data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
+        self._manager.collide(capsule, data, fcl.defaultCollisionCallback)
+        return not bool(data.result.is_collision)
+
+
+def _rotation_z_to(u: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A rotation taking the unit z axis onto the unit vector ``u``, shape (3, 3)."""
+    z = np.array([0.0, 0.0, 1.0])
+    v = np.cross(z, u)
+    s = float(np.linalg.norm(v))
+    c = float(z @ u)
+    if s < 1e-12:
+        return np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
+    vx = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    return np.asarray(np.eye(3) + vx + vx @ vx * ((1.0 - c) / s**2), dtype=np.float64)
