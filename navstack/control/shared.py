@@ -56,6 +56,7 @@ from navstack.robots.unicycle import UnicycleCommand, UnicycleState, wrap_angle
 from navstack.sensors.range_sensor import Detection
 
 FeedForward = Literal["goal", "target", "none"]
+SwitchExit = Literal["goal_clear", "literal"]
 Mode = Literal["tracking", "avoidance", "blocked"]
 
 
@@ -76,6 +77,10 @@ class SharedControllerConfig:
         ``d_o = r + hysteresis``).
     feedforward : {"goal", "target", "none"}
         Where ν_d and ω_d come from (see the module docstring).
+    switch_exit : {"goal_clear", "literal"}
+        When avoidance ends: ``"goal_clear"`` (default) once the current and the goal heading
+        both clear every detection by ``r + hysteresis``; ``"literal"`` as soon as (2.4) says
+        safe for the current heading (chatters; kept for comparison).
     v_limit, omega_limit : float
         Command limits, m/s and rad/s: the robot's own limits.
     goal_jump : float
@@ -89,6 +94,7 @@ class SharedControllerConfig:
     min_lookahead: float = 1.0
     escape_angle: float = math.pi / 4
     feedforward: FeedForward = "goal"
+    switch_exit: SwitchExit = "goal_clear"
     v_limit: float = 1.5
     omega_limit: float = math.pi
     goal_jump: float = 0.5
@@ -103,6 +109,10 @@ class SharedControllerConfig:
             raise ConfigError(f"controller escape_angle must be in [0, π/2) rad, got {self.escape_angle}")
         if not (math.isfinite(self.hysteresis) and self.hysteresis >= 0):
             raise ConfigError(f"controller hysteresis must be >= 0 m, got {self.hysteresis}")
+        if self.switch_exit not in ("goal_clear", "literal"):
+            raise ConfigError(
+                f"controller switch_exit must be 'goal_clear' or 'literal', got {self.switch_exit!r}"
+            )
         if self.feedforward not in ("goal", "target", "none"):
             raise ConfigError(
                 f"controller feedforward must be 'goal', 'target' or 'none', got {self.feedforward!r}"
@@ -199,8 +209,11 @@ class SharedController:
         if norm > 1e-9 * max(1.0, floor):
             u = (proj[0] / norm, proj[1] / norm)
         else:  # head-on: the tangent nearer the heading, ties to the left
-            side = tangent[0] * math.cos(theta) + tangent[1] * math.sin(theta)
-            u = tangent if side >= 0.0 else (-tangent[0], -tangent[1])
+            ch, sh = math.cos(theta), math.sin(theta)
+            side = tangent[0] * ch + tangent[1] * sh
+            if abs(side) < 1e-12:  # exactly head-on: the tangent to the left of the heading
+                side = ch * tangent[1] - sh * tangent[0]
+            u = tangent if side > 0.0 else (-tangent[0], -tangent[1])
         length = max(norm, floor)
         n_hat = (g[0] / d, g[1] / d)
         for tan in (u, (-u[0], -u[1])):
@@ -278,7 +291,7 @@ class SharedController:
         pts = [(det.point[0], det.point[1]) for det in detections]
 
         # switch (2.4), with hysteresis on the way back
-        if memory.zeta == 0:
+        if memory.zeta == 0 or cfg.switch_exit == "literal":
             zeta = int(any(heading_unsafe(p, theta, q, r, reach) for q in pts))
         else:
             zeta = int(

@@ -7,8 +7,10 @@ Contract
 - 2-D maps are embedded in 3-D: every 2-D shape is a vertical prism spanning
   ``z in [-SLAB/2, SLAB/2]`` and every query is made at ``z = 0``, so 3-D distance equals
   2-D distance. Circles are FCL cylinders, boxes are FCL boxes, polygons are split into
-  convex pieces, each a triangle-mesh prism with its vertices in world coordinates (so FCL's
-  mesh nearest points, which are reported in the mesh's local frame, are world points).
+  convex pieces, each held twice: a triangle-mesh prism with its vertices in world
+  coordinates for distances (exact; FCL reports mesh nearest points in the mesh's local frame,
+  which is then the world frame) and a solid ``Convex`` prism for collision checks (a mesh is
+  only a surface: a ball wholly inside it would not collide).
 - Every query returns world coordinates of the map's dimension (shape ``(dim,)``).
 - Distances are exact to ~1e-12 m for every supported shape outside obstacles (FCL's
   Box/Cylinder/Sphere/mesh distance paths; no GJK on convex hulls). Inside an obstacle the
@@ -65,7 +67,19 @@ class _Piece:
     obstacle: Obstacle
     piece: int
     geom: object  # kept referenced: FCL results name the piece by its geometry's identity
-    obj: fcl.CollisionObject
+    obj: fcl.CollisionObject  # for distance queries (exact)
+    solid: fcl.CollisionObject  # for collision queries (a mesh is only a surface: use Convex)
+    ring: Ring | None  # the convex ring of a polygon piece
+
+
+def _inside_ring(ring: Ring, p: Sequence[float]) -> bool:
+    """Whether ``p`` lies strictly inside a convex counter-clockwise ring."""
+    n = len(ring)
+    for i in range(n):
+        (ax, ay), (bx, by) = ring[i], ring[(i + 1) % n]
+        if (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax) <= 0.0:
+            return False
+    return True
 
 
 def _rz(yaw: float) -> NDArray[np.float64]:
@@ -91,6 +105,18 @@ def _prism_mesh(ring: Ring) -> fcl.BVHModel:
     model.addSubModel(verts, np.array(tris, dtype=np.int64))
     model.endModel()
     return model
+
+
+def _prism_convex(ring: Ring) -> fcl.Convex:
+    """Solid convex prism of a convex counter-clockwise ring, world coordinates."""
+    n = len(ring)
+    lo, hi = -SLAB / 2.0, SLAB / 2.0
+    verts = np.array([(x, y, lo) for x, y in ring] + [(x, y, hi) for x, y in ring], dtype=float)
+    faces: list[int] = [n, *range(n - 1, -1, -1), n, *range(n, 2 * n)]
+    for i in range(n):
+        j = (i + 1) % n
+        faces += [4, i, j, n + j, n + i]
+    return fcl.Convex(verts, n + 2, np.array(faces, dtype=np.int64))
 
 
 def _fcl_geometries(ob: Obstacle, dim: int) -> list[tuple[object, fcl.Transform]]:
@@ -204,14 +230,24 @@ class World:
         for ob in self.obstacles:
             if ob.dim != dim:
                 raise ValueError(f"obstacle {ob.id!r} is {ob.dim}-D but the world is {dim}-D")
-            for k, (geom, tf) in enumerate(_fcl_geometries(ob, dim)):
-                piece = _Piece(ob, k, geom, fcl.CollisionObject(geom, tf))
+            rings = convex_pieces(list(ob.vertices)) if isinstance(ob, Polygon) else [None]
+            for k, ((geom, tf), ring) in enumerate(
+                zip(_fcl_geometries(ob, dim), rings, strict=True)
+            ):
+                obj = fcl.CollisionObject(geom, tf)
+                solid = obj if ring is None else fcl.CollisionObject(_prism_convex(ring), tf)
+                piece = _Piece(ob, k, geom, obj, solid, ring)
                 self._pieces.append(piece)
                 self._by_geom[id(geom)] = piece
+        self._has_polygons = any(p.ring is not None for p in self._pieces)
         self._manager = fcl.DynamicAABBTreeCollisionManager()
         if self._pieces:
             self._manager.registerObjects([p.obj for p in self._pieces])
         self._manager.setup()
+        self._solid_manager = fcl.DynamicAABBTreeCollisionManager()
+        if self._pieces:
+            self._solid_manager.registerObjects([p.solid for p in self._pieces])
+        self._solid_manager.setup()
         self._query = fcl.CollisionObject(fcl.Sphere(_QUERY_RADIUS))
         self._dist_req = fcl.DistanceRequest(enable_nearest_points=True)
 
@@ -255,7 +291,9 @@ class World:
 
     def _from_result(self, piece: _Piece, d: float, near: NDArray[np.float64], p: Sequence[float]
                      ) -> Clearance:
-        if d < 0.0:  # the query sphere overlaps: fall back to the exact analytic value
+        if d < 0.0 or (piece.ring is not None and _inside_ring(piece.ring, p)):
+            # inside (the query sphere overlaps, or it sits within a polygon piece, whose mesh
+            # is only a surface): the exact analytic value
             sd, pt = signed_distance(piece.obstacle, p)
             return Clearance(sd, pt, piece.obstacle.id, piece.piece)
         pt = tuple(float(near[i]) for i in range(self.dim))
@@ -292,9 +330,21 @@ class World:
         self._manager.distance(self._query, data, fcl.defaultDistanceCallback)
         res = data.result
         d = float(res.min_distance)
-        if d < 0.0:  # overlap: unsigned FCL gives no id; find it among the pieces exactly
-            return min(self.within(p, 0.0), key=lambda c: c.distance)
+        if d < 0.0 or (self._has_polygons and not self._free(self._query)):
+            # inside something: unsigned FCL gives no id (and a mesh no inside); exact values
+            return min(
+                (
+                    Clearance(*signed_distance(pc.obstacle, p), pc.obstacle.id, pc.piece)
+                    for pc in self._pieces
+                ),
+                key=lambda c: c.distance,
+            )
         return self._from_result(self._piece_of(res.o1), d, res.nearest_points[0], p)
+
+    def _free(self, obj: fcl.CollisionObject) -> bool:
+        data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
+        self._solid_manager.collide(obj, data, fcl.defaultCollisionCallback)
+        return not bool(data.result.is_collision)
 
     def within(self, p: Sequence[float], distance: float) -> list[Clearance]:
         """Every obstacle piece whose surface is at most ``distance`` from ``p``.
@@ -345,9 +395,7 @@ class World:
             return True
         probe = fcl.CollisionObject(fcl.Sphere(max(radius, 1e-9)))
         self._place(probe, p)
-        data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
-        self._manager.collide(probe, data, fcl.defaultCollisionCallback)
-        return not bool(data.result.is_collision)
+        return self._free(probe)
 
     def segment_valid(self, a: Sequence[float], b: Sequence[float], radius: float = 0.0) -> bool:
         """Whether the capsule of ``radius`` around segment ``a``-``b`` is free and in bounds.
@@ -373,9 +421,7 @@ class World:
             return True
         tf = fcl.Transform(_rotation_z_to(axis / length), (pa + pb) / 2.0)
         capsule = fcl.CollisionObject(fcl.Capsule(max(radius, 1e-9), length), tf)
-        data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
-        self._manager.collide(capsule, data, fcl.defaultCollisionCallback)
-        return not bool(data.result.is_collision)
+        return self._free(capsule)
 
 
 def _rotation_z_to(u: NDArray[np.float64]) -> NDArray[np.float64]:
