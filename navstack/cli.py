@@ -112,9 +112,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=0.03,
         help="bound of each velocity disturbance component, m/s and rad/s (0.03, the thesis's)",
     )
-    run.add_argument(
-        "--sensor-range", type=_positive, default=3.0, help="sensing range, m (3.0)"
-    )
+    run.add_argument("--sensor-range", type=_positive, default=3.0, help="sensing range, m (3.0)")
     run.add_argument(
         "--sensor-noise", type=_nonnegative, default=0.0, help="closest-point noise bound, m (0)"
     )
@@ -180,7 +178,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
             sim=SimConfig(dt=args.dt, duration=args.duration),
         )
         results[law] = run_unicycle(spec, run)
-    print(f"navstack run: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m, seed {args.seed}")
+    print(
+        f"navstack run: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m, seed {args.seed}"
+    )
     for label, res in results.items():
         print(_summary(label, res))
     if args.out is not None:

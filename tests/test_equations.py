@@ -143,7 +143,9 @@ def test_saturation_law_matches_2_25() -> None:
     eps, nu_d, om_d = (0.7, -0.2, 0.4), 0.5, -0.3
     v, w = law.command(eps, nu_d, om_d)
     a = g.alpha
-    v_exp = g.kx * sigma(0.7) + g.v_max * sigma(nu_d) * math.cos(0.4) + a * a * 0.7 / (a * 0.7 + g.c1)
+    v_exp = (
+        g.kx * sigma(0.7) + g.v_max * sigma(nu_d) * math.cos(0.4) + a * a * 0.7 / (a * 0.7 + g.c1)
+    )
     st = math.sin(0.4)
     w_exp = (
         g.omega_max * sigma(om_d)
@@ -182,7 +184,9 @@ def test_saturation_law_lyapunov_bound_2_28() -> None:
         delta = (rng.uniform(-g.alpha, g.alpha), 0.0, rng.uniform(-g.alpha, g.alpha))
         # V̇ along (2.15) with the saturated references of (2.24)
         cmd = law.command(eps, nu_d, om_d)
-        vdot = lyapunov_rate(eps, cmd, g.v_max * sigma(nu_d), g.omega_max * sigma(om_d), g.ky, delta)
+        vdot = lyapunov_rate(
+            eps, cmd, g.v_max * sigma(nu_d), g.omega_max * sigma(om_d), g.ky, delta
+        )
         bound = (
             -g.kx * eps[0] * sigma(eps[0])
             - g.ktheta / g.ky * math.sin(eps[2]) ** 2
@@ -193,7 +197,9 @@ def test_saturation_law_lyapunov_bound_2_28() -> None:
 
 
 def test_printed_absolute_values_in_2_25_break_the_bound() -> None:
-    """With |ε_x| in the numerator (as printed) the bound fails for ε_x < 0: why we keep the sign."""
+    """With |ε_x| in the numerator (as printed) the bound fails for ε_x < 0.
+
+    This is why the law keeps the sign."""
     g = SaturationGains()
     ex = -2.0
     printed = g.alpha**2 * abs(ex) / (g.alpha * abs(ex) + g.c1)

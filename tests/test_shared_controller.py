@@ -24,18 +24,31 @@ def _controller(r: float = 0.5, **kw: object) -> SharedController:
     return SharedController(SaturationLaw(), SharedControllerConfig(radius=r, **kw))  # type: ignore[arg-type]
 
 
-def _run(world: World, start: UnicycleState, goal: tuple[float, float], r: float, seed: int = 0,
-         duration: float = 90.0, **kw: object):  # type: ignore[no-untyped-def]
+def _run(
+    world: World,
+    start: UnicycleState,
+    goal: tuple[float, float],
+    r: float,
+    seed: int = 0,
+    duration: float = 90.0,
+    **kw: object,
+):  # type: ignore[no-untyped-def]
     return simulate(
-        world=world, robot=Unicycle(), controller=_controller(r, **kw), sensor=RangeSensor(),
-        start=start, goal=goal, disturbance=Disturbance(forward=0.03, angular=0.03),
-        rng=np.random.default_rng(seed), config=SimConfig(duration=duration),
+        world=world,
+        robot=Unicycle(),
+        controller=_controller(r, **kw),
+        sensor=RangeSensor(),
+        start=start,
+        goal=goal,
+        disturbance=Disturbance(forward=0.03, angular=0.03),
+        rng=np.random.default_rng(seed),
+        config=SimConfig(duration=duration),
     )
 
 
 def test_tracking_when_nothing_is_sensed() -> None:
     ctl = _controller()
-    cmd, mem, info = ctl.step(UnicycleState(0, 0, 0), (5.0, 0.0), [], 0.01, ctl.initial_memory())
+    cmd, _mem, info = ctl.step(UnicycleState(0, 0, 0), (5.0, 0.0), [], 0.01, ctl.initial_memory())
     assert info.zeta == 0 and info.mode == "tracking"
     assert info.target == (5.0, 0.0)  # p_d = p + ∇φ_s = p_g
     assert cmd.v > 0
@@ -44,7 +57,8 @@ def test_tracking_when_nothing_is_sensed() -> None:
 def test_switch_on_and_tangent_target() -> None:
     ctl = _controller()
     det = Detection((2.0, 0.1), math.hypot(2.0, 0.1), "o", 0)
-    cmd, mem, info = ctl.step(UnicycleState(0, 0, 0), (5.0, 0.0), [det], 0.01, ctl.initial_memory())
+    mem0 = ctl.initial_memory()
+    _cmd, _mem, info = ctl.step(UnicycleState(0, 0, 0), (5.0, 0.0), [det], 0.01, mem0)
     assert info.zeta == 1 and info.mode == "avoidance"
     dp = (info.target[0], info.target[1])
     normal = (-2.0, -0.1)
@@ -85,13 +99,23 @@ def test_guard_off_enters_region_guard_on_does_not() -> None:
     """The literal discrete-time controller enters the avoidance region; the guard prevents it."""
     world = World([Circle(id="c", center=(5.0, 5.0), radius=1.0)], dim=2)
     worst_off = min(
-        _run(world, UnicycleState(0, 0, 0), (10.0, 10.0), 0.5, seed=s, feedforward="none",
-             guard=GuardConfig(enabled=False)).metrics().min_clearance_minus_r
+        _run(
+            world,
+            UnicycleState(0, 0, 0),
+            (10.0, 10.0),
+            0.5,
+            seed=s,
+            feedforward="none",
+            guard=GuardConfig(enabled=False),
+        )
+        .metrics()
+        .min_clearance_minus_r
         for s in range(5)
     )
     worst_on = min(
         _run(world, UnicycleState(0, 0, 0), (10.0, 10.0), 0.5, seed=s, feedforward="none")
-        .metrics().min_clearance_minus_r
+        .metrics()
+        .min_clearance_minus_r
         for s in range(5)
     )
     assert worst_off < -1e-3
@@ -113,7 +137,10 @@ def test_guard_limits_approach_speed() -> None:
 
 def test_two_obstacles_at_once_gap_passage() -> None:
     world = World(
-        [Circle(id="a", center=(5.0, 1.6), radius=1.0), Circle(id="b", center=(5.0, -1.6), radius=1.0)],
+        [
+            Circle(id="a", center=(5.0, 1.6), radius=1.0),
+            Circle(id="b", center=(5.0, -1.6), radius=1.0),
+        ],
         dim=2,
     )
     for seed in range(5):
@@ -125,8 +152,10 @@ def test_two_obstacles_at_once_gap_passage() -> None:
 
 def test_concave_corner_is_escaped_safely() -> None:
     """A U-shaped (non-convex) pocket in front of the robot, goal behind it."""
-    cup = Polygon(id="cup", vertices=((4, -2), (6, -2), (6, 2), (4, 2), (4, 1.5), (5.5, 1.5),
-                                      (5.5, -1.5), (4, -1.5)))
+    cup = Polygon(
+        id="cup",
+        vertices=((4, -2), (6, -2), (6, 2), (4, 2), (4, 1.5), (5.5, 1.5), (5.5, -1.5), (4, -1.5)),
+    )
     world = World([cup], dim=2)
     for seed in range(3):
         res = _run(world, UnicycleState(0.0, 0.0, 0.0), (9.0, 0.0), 0.3, seed=seed, duration=120)

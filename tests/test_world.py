@@ -110,7 +110,8 @@ def test_within_returns_every_piece_in_range_sorted() -> None:
     found = w.within((6.0, 1.0), 3.0)
     ids = [c.obstacle_id for c in found]
     exact = sorted(
-        (math.hypot(6.0 - 3.0 * i, 1.0) - 0.5, f"c{i}") for i in range(6)
+        (math.hypot(6.0 - 3.0 * i, 1.0) - 0.5, f"c{i}")
+        for i in range(6)
         if math.hypot(6.0 - 3.0 * i, 1.0) - 0.5 <= 3.0
     )
     assert ids == [e[1] for e in exact]
@@ -148,7 +149,7 @@ def test_3d_sphere_and_rotated_box() -> None:
     for _ in range(300):
         p = rng.uniform(-4, 8, 3)
         res = w.clearance(tuple(p))
-        exact = min((signed_distance(o, p) + (o.id,) for o in (s, b)), key=lambda e: e[0])
+        exact = min(((*signed_distance(o, p), o.id) for o in (s, b)), key=lambda e: e[0])
         assert res is not None
         assert res.distance == pytest.approx(exact[0], abs=1e-9)
         assert res.obstacle_id == exact[2]
@@ -160,8 +161,14 @@ def test_world_from_map_keeps_unplanned_out_of_the_planner_world() -> None:
     from navstack.world import MapSpec
 
     spec = MapSpec(
-        name="m", dim=2, bounds_low=(0.0, 0.0), bounds_high=(10.0, 10.0), robot_radius=0.3,
-        start=(1.0, 1.0), start_heading=0.0, goal=(9.0, 9.0),
+        name="m",
+        dim=2,
+        bounds_low=(0.0, 0.0),
+        bounds_high=(10.0, 10.0),
+        robot_radius=0.3,
+        start=(1.0, 1.0),
+        start_heading=0.0,
+        goal=(9.0, 9.0),
         obstacles=(Circle(id="static", center=(5.0, 5.0), radius=1.0),),
         unplanned=(Circle(id="hidden", center=(2.0, 8.0), radius=1.0),),
     )

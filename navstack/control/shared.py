@@ -106,16 +106,20 @@ class SharedControllerConfig:
             if not (math.isfinite(v) and v > 0):
                 raise ConfigError(f"controller {n} must be a positive number, got {v}")
         if not (math.isfinite(self.escape_angle) and 0 <= self.escape_angle < math.pi / 2):
-            raise ConfigError(f"controller escape_angle must be in [0, π/2) rad, got {self.escape_angle}")
+            raise ConfigError(
+                f"controller escape_angle must be in [0, π/2) rad, got {self.escape_angle}"
+            )
         if not (math.isfinite(self.hysteresis) and self.hysteresis >= 0):
             raise ConfigError(f"controller hysteresis must be >= 0 m, got {self.hysteresis}")
         if self.switch_exit not in ("goal_clear", "literal"):
             raise ConfigError(
-                f"controller switch_exit must be 'goal_clear' or 'literal', got {self.switch_exit!r}"
+                "controller switch_exit must be 'goal_clear' or 'literal', "
+                f"got {self.switch_exit!r}"
             )
         if self.feedforward not in ("goal", "target", "none"):
             raise ConfigError(
-                f"controller feedforward must be 'goal', 'target' or 'none', got {self.feedforward!r}"
+                "controller feedforward must be 'goal', 'target' or 'none', "
+                f"got {self.feedforward!r}"
             )
 
 
@@ -324,7 +328,14 @@ class SharedController:
         v = guard_speed(v, w, theta, p, detections, r, dt, cfg.v_limit, cfg.guard)
 
         info = ControlInfo(
-            zeta, mode, lyapunov(eps, self.law.ky), eps, target, nu_d, omega_d, v_nominal,
+            zeta,
+            mode,
+            lyapunov(eps, self.law.ky),
+            eps,
+            target,
+            nu_d,
+            omega_d,
+            v_nominal,
             obstacle_id,
         )
         return UnicycleCommand(v, w), ControllerMemory(zeta, theta_d, pg, target), info

@@ -175,6 +175,4 @@ class Unicycle:
             The pose after ``dt``.
         """
         c = self.clamp(command)
-        return se2_step(
-            state, c.v + disturbance[0], disturbance[1], c.omega + disturbance[2], dt
-        )
+        return se2_step(state, c.v + disturbance[0], disturbance[1], c.omega + disturbance[2], dt)

@@ -26,7 +26,10 @@ class GoalSource(Protocol):
         Where the run ends, m.
     """
 
-    final_goal: tuple[float, ...]
+    @property
+    def final_goal(self) -> tuple[float, ...]:
+        """Where the run ends, m."""
+        ...
 
     def __call__(self, t: float, position: tuple[float, ...]) -> tuple[float, ...]:
         """The goal at time ``t`` (s) for a robot at ``position`` (m)."""
@@ -79,7 +82,9 @@ class SimConfig:
             if not (math.isfinite(v) and v > 0):
                 raise ConfigError(f"sim {n} must be a positive number, got {v}")
         if self.dt > self.duration:
-            raise ConfigError(f"sim dt ({self.dt} s) is longer than the duration ({self.duration} s)")
+            raise ConfigError(
+                f"sim dt ({self.dt} s) is longer than the duration ({self.duration} s)"
+            )
         if not (math.isfinite(self.violation_tolerance) and self.violation_tolerance >= 0):
             raise ConfigError("sim violation_tolerance must be >= 0 m")
 
@@ -133,13 +138,13 @@ def simulate(
     src: GoalSource = goal if callable(goal) else StaticGoal(tuple(float(g) for g in goal))
     r = controller.config.radius
     dt = cfg.dt
-    n_max = int(math.ceil(cfg.duration / dt)) + 1
+    n_max = math.ceil(cfg.duration / dt) + 1
     deltas = disturbance.sample(rng, n_max)
     rec = SimResult.allocate(n_max, r=r, dt=dt)
     state = start
     memory = controller.initial_memory()
     final = src.final_goal
-    stall_n = max(1, int(round(cfg.stall_window / dt)))
+    stall_n = max(1, round(cfg.stall_window / dt))
     best_hist: list[float] = []
     best = math.inf
     status = ExitStatus.TIMEOUT

@@ -8,6 +8,8 @@ therefore split into convex pieces before they reach FCL.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import shapely
 from numpy.typing import NDArray
@@ -47,7 +49,7 @@ def _merge(a: Ring, b: Ring) -> Ring | None:
     return None
 
 
-def convex_pieces(vertices: NDArray[np.float64] | list[tuple[float, float]]) -> list[Ring]:
+def convex_pieces(vertices: NDArray[np.float64] | Sequence[Sequence[float]]) -> list[Ring]:
     """Split a simple polygon into convex pieces.
 
     Parameters

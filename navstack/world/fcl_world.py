@@ -250,6 +250,7 @@ class World:
         self._solid_manager.setup()
         self._query = fcl.CollisionObject(fcl.Sphere(_QUERY_RADIUS))
         self._dist_req = fcl.DistanceRequest(enable_nearest_points=True)
+        self._probes: dict[float, fcl.CollisionObject] = {}
 
     # -- construction -------------------------------------------------------------------------
 
@@ -289,8 +290,9 @@ class World:
     def _piece_of(self, geom: object) -> _Piece:
         return self._by_geom[id(geom)]
 
-    def _from_result(self, piece: _Piece, d: float, near: NDArray[np.float64], p: Sequence[float]
-                     ) -> Clearance:
+    def _from_result(
+        self, piece: _Piece, d: float, near: NDArray[np.float64], p: Sequence[float]
+    ) -> Clearance:
         if d < 0.0 or (piece.ring is not None and _inside_ring(piece.ring, p)):
             # inside (the query sphere overlaps, or it sits within a polygon piece, whose mesh
             # is only a surface): the exact analytic value
@@ -367,7 +369,10 @@ class World:
         """
         if not self._pieces:
             return []
-        probe = fcl.CollisionObject(fcl.Sphere(max(distance, _QUERY_RADIUS)))
+        probe = self._probes.get(distance)
+        if probe is None:  # one probe per range, reused: building FCL objects costs microseconds
+            probe = fcl.CollisionObject(fcl.Sphere(max(distance, _QUERY_RADIUS)))
+            self._probes[distance] = probe
         self._place(probe, p)
         self._place(self._query, p)
         found: list[Clearance] = []

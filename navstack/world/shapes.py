@@ -120,7 +120,7 @@ class Box:
         rz = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
         ry = np.array([[cp, 0.0, sp], [0.0, 1.0, 0.0], [-sp, 0.0, cp]])
         rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
-        return rz @ ry @ rx
+        return np.asarray(rz @ ry @ rx, dtype=np.float64)
 
     def corners_2d(self) -> NDArray[np.float64]:
         """Corners of a 2-D box, counter-clockwise, shape (4, 2), m."""

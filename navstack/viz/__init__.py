@@ -1,0 +1,28 @@
+"""Figures drawn from results only: compute first, then plot.
+
+Contract: every function takes finished data (a :class:`~navstack.world.MapSpec`,
+:class:`~navstack.sim.SimResult` objects keyed by label) and returns a new
+:class:`matplotlib.figure.Figure`, built without pyplot; nothing here chooses a backend, saves
+a file or opens a window (the caller saves with ``fig.savefig``). Nothing in the core imports
+this package.
+"""
+
+from navstack.viz.map_artist import draw_map
+from navstack.viz.unicycle import (
+    clearance_figure,
+    comparison_figure,
+    lyapunov_figure,
+    outcome_text,
+    path_figure,
+    velocity_figure,
+)
+
+__all__ = [
+    "clearance_figure",
+    "comparison_figure",
+    "draw_map",
+    "lyapunov_figure",
+    "outcome_text",
+    "path_figure",
+    "velocity_figure",
+]

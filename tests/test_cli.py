@@ -1,0 +1,117 @@
+"""The navstack command: run, check, errors and exit codes."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from navstack.cli import main
+
+MAPS = Path(__file__).resolve().parents[1] / "maps"
+
+
+def test_run_writes_metrics_ticks_and_figures(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "out"
+    rc = main(
+        [
+            "run",
+            str(MAPS / "fig3_1.yaml"),
+            "--law",
+            "saturation,sensor_noise",
+            "--seed",
+            "2",
+            "--out",
+            str(out),
+        ]
+    )
+    assert rc == 0
+    text = capsys.readouterr().out
+    assert "saturation: reached_goal" in text and "sensor_noise: reached_goal" in text
+    doc = json.loads((out / "metrics.json").read_text())
+    assert set(doc["runs"]) == {"saturation", "sensor_noise"}
+    for run in doc["runs"].values():
+        assert run["status"] == "reached_goal"
+        assert run["min_clearance_minus_r"] >= -1e-3
+    for name in (
+        "metrics.csv",
+        "ticks_saturation.csv",
+        "path.png",
+        "comparison.png",
+        "velocities.png",
+        "lyapunov.png",
+        "clearance.png",
+    ):
+        assert (out / name).stat().st_size > 0
+    header = (out / "ticks_saturation.csv").read_text().splitlines()[0].split(",")
+    assert {"t", "x", "y", "theta", "v", "omega", "zeta", "V", "clearance"} <= set(header)
+
+
+def test_run_keeps_other_files_in_the_output_folder(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine")
+    assert main(["run", str(MAPS / "fig3_1.yaml"), "--out", str(out), "--no-figures"]) == 0
+    assert (out / "notes.txt").read_text() == "mine"
+
+
+def test_timeout_gives_a_nonzero_exit_code(capsys: pytest.CaptureFixture[str]) -> None:
+    rc = main(["run", str(MAPS / "fig3_1.yaml"), "--duration", "2"])
+    assert rc == 3
+    assert "timeout" in capsys.readouterr().out
+
+
+def test_bad_map_one_line_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((MAPS / "fig3_1.yaml").read_text().replace("radius: 1.0", "radius: -1.0"))
+    for verb in ("run", "check"):
+        assert main([verb, str(bad)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1
+        assert err.startswith("navstack: error: ") and "bad.yaml" in err and "radius" in err
+
+
+def test_missing_map_file(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", "no/such/map.yaml"]) == 2
+    assert "no/such/map.yaml" in capsys.readouterr().err
+
+
+def test_unknown_law_did_you_mean(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exc:
+        main(["run", str(MAPS / "fig3_1.yaml"), "--law", "saturaton"])
+    assert exc.value.code == 2
+    assert "did you mean 'saturation'" in capsys.readouterr().err
+
+
+def test_check_prints_the_map(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", str(MAPS / "obstacle_field.yaml")]) == 0
+    out = capsys.readouterr().out
+    assert (
+        "obstacle_field" in out and "robot radius r = 0.35 m" in out and out.strip().endswith("ok")
+    )
+
+
+def test_console_entry_point_no_traceback(tmp_path: Path) -> None:
+    bad = tmp_path / "broken.yaml"
+    bad.write_text("dimension: 2\nbounds: [oops\n")
+    proc = subprocess.run(
+        [sys.executable, "-m", "navstack", "check", str(bad)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
+    help_text = subprocess.run(
+        [sys.executable, "-m", "navstack", "run", "--help"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    assert "examples:" in help_text and "--law" in help_text
