@@ -178,3 +178,20 @@ def test_memory_is_returned_and_replay_is_deterministic() -> None:
     c = _run(world, UnicycleState(0, 0, 0), (10.0, 10.0), 0.5, seed=12)
     np.testing.assert_array_equal(a.state, b.state)
     assert not np.array_equal(a.state[: c.ticks], c.state[: a.ticks]) or a.ticks != c.ticks
+
+
+def test_second_obstacle_ahead_on_the_tangent_does_not_cause_flip_flop() -> None:
+    """A crate 2.4 m down the rock's tangent: the robot keeps going round, then passes it."""
+    world = World(
+        [
+            Circle(id="rock", center=(5.0, 5.0), radius=1.0),
+            Box(id="crate", center=(8.0, 6.0), size=(0.6, 0.6), yaw=0.3),
+        ],
+        dim=2,
+    )
+    for seed in range(5):
+        res = _run(world, UnicycleState(0.0, 0.0, 0.0), (10.0, 10.0), 0.5, seed=seed)
+        m = res.metrics()
+        assert res.status is ExitStatus.REACHED_GOAL, (seed, m)
+        assert m.min_clearance_minus_r >= -1e-3
+        assert m.switches <= 6

@@ -11,9 +11,12 @@ Decisions where the thesis is loose (each tested in ``tests/test_shared_controll
   ``r + hysteresis``: leaving as soon as the heading is tangent (the literal rule) hands the
   robot to the tracking law, which turns it straight back into the obstacle, and ζ chatters.
 - **Several obstacles unsafe at once.** The nearest piece that makes either heading unsafe
-  gives N_L. If the projected direction runs into another such piece, the other tangent
-  direction is tried; if both are blocked the robot retreats along the mean of their normals
-  (mode ``"blocked"``).
+  gives N_L. If the projected direction, followed for ``r + hysteresis``, comes within
+  ``r + hysteresis`` of another such piece (farther pieces take over as the nearest one when
+  the robot gets there), the other tangent direction is tried; if both are blocked the robot
+  retreats along the mean of their normals (mode ``"blocked"``).
+- **Going round.** The side (clockwise or not) taken round a piece is remembered and kept
+  while it stays free, so the robot does not flip between the two tangents tick by tick.
 - **Head-on.** When ∇φ_s is parallel to the obstacle normal, N_L ∇φ_s vanishes. The target
   length is floored at ``min(|∇φ_s|, min_lookahead)`` so the robot keeps moving, and for an
   exactly vanishing projection the tangent nearer the current heading is taken (ties: to the
@@ -136,12 +139,18 @@ class ControllerMemory(NamedTuple):
         Goal of the previous tick, m.
     target : tuple of float or None
         Virtual target p_d of the previous tick, m.
+    primary : tuple of (str, int) or None
+        Obstacle piece that set N_L in the previous tick's avoidance.
+    side : int
+        Which way round ``primary`` the robot went: +1 counter-clockwise, -1 clockwise.
     """
 
     zeta: int = 0
     theta_d: float | None = None
     goal: Vec2 | None = None
     target: Vec2 | None = None
+    primary: tuple[str, int] | None = None
+    side: int = 0
 
 
 class ControlInfo(NamedTuple):
@@ -198,8 +207,14 @@ class SharedController:
         return ControllerMemory()
 
     def _avoidance_target(
-        self, p: Vec2, theta: float, grad_s: Vec2, active: list[Detection], reach: float
-    ) -> tuple[Vec2, Mode, str]:
+        self,
+        p: Vec2,
+        theta: float,
+        grad_s: Vec2,
+        active: list[Detection],
+        reach: float,
+        memory: ControllerMemory,
+    ) -> tuple[Vec2, Mode, str, int]:
         """Δp in avoidance, from the nearest active piece (2.6)-(2.8) and the rules above."""
         cfg = self.config
         rr = cfg.radius + cfg.hysteresis
@@ -220,19 +235,27 @@ class SharedController:
             u = tangent if side > 0.0 else (-tangent[0], -tangent[1])
         length = max(norm, floor)
         n_hat = (g[0] / d, g[1] / d)
-        for tan in (u, (-u[0], -u[1])):
+        # only pieces within r + hysteresis of the tangent's next r + hysteresis metres block
+        # it: a farther piece becomes the primary one itself when the robot gets there
+        horizon = min(reach, rr)
+        ccw = 1 if u[0] * tangent[0] + u[1] * tangent[1] > 0 else -1
+        order = [(u, ccw), ((-u[0], -u[1]), -ccw)]
+        if memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
+            order.reverse()  # keep going round the way we went last tick: no flip-flopping
+        for tan, side in order:
             cand = self._tilt(tan, n_hat, d - cfg.radius)
             heading = math.atan2(cand[1], cand[0])
             if not any(
-                heading_unsafe(p, heading, (o.point[0], o.point[1]), rr, reach) for o in active[1:]
+                heading_unsafe(p, heading, (o.point[0], o.point[1]), rr, horizon)
+                for o in active[1:]
             ):
-                return (length * cand[0], length * cand[1]), "avoidance", primary.obstacle_id
+                return (length * cand[0], length * cand[1]), "avoidance", primary.obstacle_id, side
         nx = sum((p[0] - o.point[0]) / o.distance for o in active)
         ny = sum((p[1] - o.point[1]) / o.distance for o in active)
         n = math.hypot(nx, ny)
         if n < 1e-12:
-            return (0.0, 0.0), "blocked", primary.obstacle_id
-        return (floor * nx / n, floor * ny / n), "blocked", primary.obstacle_id
+            return (0.0, 0.0), "blocked", primary.obstacle_id, 0
+        return (floor * nx / n, floor * ny / n), "blocked", primary.obstacle_id, 0
 
     def _tilt(self, u: Vec2, n: Vec2, h: float) -> Vec2:
         """Tangent ``u`` turned toward the outward normal ``n`` when clearance ``h`` is small.
@@ -305,6 +328,8 @@ class SharedController:
 
         mode: Mode = "tracking"
         obstacle_id = None
+        primary_key: tuple[str, int] | None = None
+        side = 0
         if zeta:
             active = [
                 det
@@ -312,7 +337,10 @@ class SharedController:
                 if heading_unsafe(p, theta, q, rr, reach)
                 or heading_unsafe(p, theta_g, q, rr, reach)
             ]
-            grad_u, mode, obstacle_id = self._avoidance_target(p, theta, grad_s, active, reach)
+            grad_u, mode, obstacle_id, side = self._avoidance_target(
+                p, theta, grad_s, active, reach, memory
+            )
+            primary_key = (active[0].obstacle_id, active[0].piece)
             dp = unified_vector(1, grad_u, grad_s)  # (2.9)
         else:
             dp = grad_s
@@ -338,7 +366,8 @@ class SharedController:
             v_nominal,
             obstacle_id,
         )
-        return UnicycleCommand(v, w), ControllerMemory(zeta, theta_d, pg, target), info
+        new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side)
+        return UnicycleCommand(v, w), new_memory, info
 
     def _feedforward(
         self,
