@@ -317,26 +317,27 @@ class SharedController:
         r, rr = cfg.radius, cfg.radius + cfg.hysteresis
         pts = [(det.point[0], det.point[1]) for det in detections]
 
-        # switch (2.4), with hysteresis on the way back
+        # switch (2.4), with hysteresis on the way back; a piece is "active" in avoidance when
+        # either heading comes within r + hysteresis of it
+        def active_flags() -> list[bool]:
+            return [
+                heading_unsafe(p, theta, q, rr, reach) or heading_unsafe(p, theta_g, q, rr, reach)
+                for q in pts
+            ]
+
         if memory.zeta == 0 or cfg.switch_exit == "literal":
             zeta = int(any(heading_unsafe(p, theta, q, r, reach) for q in pts))
+            flags = active_flags() if zeta else []
         else:
-            zeta = int(
-                any(heading_unsafe(p, theta, q, rr, reach) for q in pts)
-                or any(heading_unsafe(p, theta_g, q, rr, reach) for q in pts)
-            )
+            flags = active_flags()
+            zeta = int(any(flags))
 
         mode: Mode = "tracking"
         obstacle_id = None
         primary_key: tuple[str, int] | None = None
         side = 0
         if zeta:
-            active = [
-                det
-                for det, q in zip(detections, pts, strict=True)
-                if heading_unsafe(p, theta, q, rr, reach)
-                or heading_unsafe(p, theta_g, q, rr, reach)
-            ]
+            active = [det for det, f in zip(detections, flags, strict=True) if f]
             grad_u, mode, obstacle_id, side = self._avoidance_target(
                 p, theta, grad_s, active, reach, memory
             )

@@ -119,8 +119,10 @@ def _prism_convex(ring: Ring) -> fcl.Convex:
     return fcl.Convex(verts, n + 2, np.array(faces, dtype=np.int64))
 
 
-def _fcl_geometries(ob: Obstacle, dim: int) -> list[tuple[object, fcl.Transform]]:
-    """FCL geometries and placements for one obstacle (several for a non-convex polygon)."""
+def _fcl_geometries(
+    ob: Obstacle, dim: int, rings: list[Ring] | None = None
+) -> list[tuple[object, fcl.Transform]]:
+    """FCL geometries and placements for one obstacle (one per convex ring of a polygon)."""
     if isinstance(ob, Circle):
         tf = fcl.Transform(np.array([ob.center[0], ob.center[1], 0.0]))
         return [(fcl.Cylinder(ob.radius, SLAB), tf)]
@@ -135,7 +137,8 @@ def _fcl_geometries(ob: Obstacle, dim: int) -> list[tuple[object, fcl.Transform]
             tf = fcl.Transform(ob.rotation(), np.array(ob.center, dtype=float))
         return [(geom, tf)]
     if isinstance(ob, Polygon):
-        return [(_prism_mesh(r), fcl.Transform()) for r in convex_pieces(list(ob.vertices))]
+        pieces = rings if rings is not None else convex_pieces(list(ob.vertices))
+        return [(_prism_mesh(r), fcl.Transform()) for r in pieces]
     raise TypeError(f"unsupported obstacle type {type(ob).__name__}")
 
 
@@ -230,9 +233,10 @@ class World:
         for ob in self.obstacles:
             if ob.dim != dim:
                 raise ValueError(f"obstacle {ob.id!r} is {ob.dim}-D but the world is {dim}-D")
-            rings = convex_pieces(list(ob.vertices)) if isinstance(ob, Polygon) else [None]
+            rings = convex_pieces(list(ob.vertices)) if isinstance(ob, Polygon) else None
+            geoms = _fcl_geometries(ob, dim, rings)
             for k, ((geom, tf), ring) in enumerate(
-                zip(_fcl_geometries(ob, dim), rings, strict=True)
+                zip(geoms, rings if rings is not None else [None], strict=True)
             ):
                 obj = fcl.CollisionObject(geom, tf)
                 solid = obj if ring is None else fcl.CollisionObject(_prism_convex(ring), tf)
