@@ -55,24 +55,24 @@ def _laws(text: str) -> list[str]:
     return names
 
 
-def _positive(text: str) -> float:
+def _number(text: str, *, strict: bool) -> float:
     try:
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not (math.isfinite(v) and v > 0):
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {text}")
+    if not (math.isfinite(v) and (v > 0 if strict else v >= 0)):
+        raise argparse.ArgumentTypeError(
+            f"expected a {'positive number' if strict else 'number >= 0'}, got {text}"
+        )
     return v
+
+
+def _positive(text: str) -> float:
+    return _number(text, strict=True)
 
 
 def _nonnegative(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not (math.isfinite(v) and v >= 0):
-        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {text}")
-    return v
+    return _number(text, strict=False)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -13,7 +13,7 @@ shaded ζ = 1 interval, ``"nu"``, ``"omega"``, ``"V"`` and ``"clearance"`` for t
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -311,6 +311,26 @@ def path_figure(spec: MapSpec, results: Mapping[str, SimResult]) -> Figure:
     return fig
 
 
+def _time_columns(
+    results: Mapping[str, SimResult],
+    rows: int,
+    height: float,
+    plot: Callable[[Sequence[Axes], SimResult], None],
+    handles: list[Artist],
+) -> Figure:
+    """One column of ``rows`` time plots per run, titled by outcome, with a shared legend."""
+    _check(results)
+    n = len(results)
+    fig = Figure(figsize=(_COLUMN_WIDTH * n, height), layout="constrained")
+    axes = _columns(fig, rows, n)
+    for j, (label, result) in enumerate(results.items()):
+        plot(list(axes[:, j]), result)
+        axes[0, j].set_title(_column_title(label, result), fontsize=10)
+    _bottom_labels(list(axes[-1, :]))
+    fig.legend(handles=handles, loc="outside lower center", ncols=len(handles), fontsize=8)
+    return fig
+
+
 def velocity_figure(results: Mapping[str, SimResult]) -> Figure:
     """Forward and angular speed over time, one column per run (thesis Fig 3.1).
 
@@ -330,16 +350,9 @@ def velocity_figure(results: Mapping[str, SimResult]) -> Figure:
     ConfigError
         If ``results`` is empty.
     """
-    _check(results)
-    n = len(results)
-    fig = Figure(figsize=(_COLUMN_WIDTH * n, 5.2), layout="constrained")
-    axes = _columns(fig, 2, n)
-    for j, (label, result) in enumerate(results.items()):
-        _plot_velocity(axes[0, j], axes[1, j], result)
-        axes[0, j].set_title(_column_title(label, result), fontsize=10)
-    _bottom_labels(list(axes[-1, :]))
-    fig.legend(handles=[_unsafe_handle()], loc="outside lower center", fontsize=8)
-    return fig
+    return _time_columns(
+        results, 2, 5.2, lambda ax, res: _plot_velocity(ax[0], ax[1], res), [_unsafe_handle()]
+    )
 
 
 def lyapunov_figure(results: Mapping[str, SimResult]) -> Figure:
@@ -361,16 +374,10 @@ def lyapunov_figure(results: Mapping[str, SimResult]) -> Figure:
         If ``results`` is empty.
     """
     _check(results)
-    n = len(results)
-    fig = Figure(figsize=(_COLUMN_WIDTH * n, 3.4), layout="constrained")
-    axes = _columns(fig, 1, n)
     log = _log_lyapunov(results)
-    for j, (label, result) in enumerate(results.items()):
-        _plot_lyapunov(axes[0, j], result, log=log)
-        axes[0, j].set_title(_column_title(label, result), fontsize=10)
-    _bottom_labels(list(axes[-1, :]))
-    fig.legend(handles=[_unsafe_handle()], loc="outside lower center", fontsize=8)
-    return fig
+    return _time_columns(
+        results, 1, 3.4, lambda ax, res: _plot_lyapunov(ax[0], res, log=log), [_unsafe_handle()]
+    )
 
 
 def clearance_figure(results: Mapping[str, SimResult]) -> Figure:
@@ -393,21 +400,12 @@ def clearance_figure(results: Mapping[str, SimResult]) -> Figure:
     ConfigError
         If ``results`` is empty.
     """
-    _check(results)
-    n = len(results)
-    fig = Figure(figsize=(_COLUMN_WIDTH * n, 3.6), layout="constrained")
-    axes = _columns(fig, 1, n)
-    for j, (label, result) in enumerate(results.items()):
-        _plot_clearance(axes[0, j], result)
-        axes[0, j].set_title(_column_title(label, result), fontsize=10)
-    _bottom_labels(list(axes[-1, :]))
     boundary = Line2D(
         [], [], color="black", linestyle="--", linewidth=1.0, label="avoidance-region boundary"
     )
-    fig.legend(
-        handles=[boundary, _unsafe_handle()], loc="outside lower center", ncols=2, fontsize=8
+    return _time_columns(
+        results, 1, 3.6, lambda ax, res: _plot_clearance(ax[0], res), [boundary, _unsafe_handle()]
     )
-    return fig
 
 
 def comparison_figure(spec: MapSpec, results: Mapping[str, SimResult]) -> Figure:
