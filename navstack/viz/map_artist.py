@@ -130,24 +130,8 @@ def draw_map(ax: Axes, spec: MapSpec, *, show_regions: bool = True) -> None:
         "markeredgewidth": 1.8,
         "linestyle": "none",
     }
-    ax.plot(
-        [spec.start[0]],
-        [spec.start[1]],
-        color=START_COLOR,
-        label="start",
-        gid="start",
-        zorder=5,
-        **marker,
-    )
-    ax.plot(
-        [spec.goal[0]],
-        [spec.goal[1]],
-        color=GOAL_COLOR,
-        label="goal",
-        gid="goal",
-        zorder=5,
-        **marker,
-    )
+    for name, point, color in (("start", spec.start, START_COLOR), ("goal", spec.goal, GOAL_COLOR)):
+        ax.plot([point[0]], [point[1]], color=color, label=name, gid=name, zorder=5, **marker)
     ax.set_xlim(spec.bounds_low[0], spec.bounds_high[0])
     ax.set_ylim(spec.bounds_low[1], spec.bounds_high[1])
     ax.set_aspect("equal")
