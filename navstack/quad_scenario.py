@@ -151,7 +151,9 @@ class QuadRunSpec:
         Avoidance layer by :data:`QUAD_LAYERS` name (default ``"shared"``, chapter 5);
         ``switch`` and ``latency`` set the shared controller only.
     avoidance : QuadAvoidanceConfig
-        Avoidance command with several obstacles near (``kind="thesis"``: (5.9) alone).
+        Avoidance command (:class:`~navstack.control.quad_laws.QuadAvoidanceConfig`; the
+        default holds every near obstacle's margin, p_n's included; ``kind="thesis"``: (5.9)
+        alone).
     """
 
     preset: str = "thesis_sim"

@@ -43,7 +43,7 @@ def test_specs_without_layers_keep_their_hashes() -> None:
     default, which changed their results and so their hashes)."""
     assert load_spec(MC / "bug_trap_1000.yaml").spec_hash == "da26ab4b7d277c9c"
     assert load_spec(MC / "bug_trap_laws.yaml").spec_hash == "82f283b89e48018d"
-    assert load_spec(MC / "quad_field_1000.yaml").spec_hash == "0474b42c11616690"
+    assert load_spec(MC / "quad_field_1000.yaml").spec_hash == "7c21c98b8fa13b84"
     # fields added later with a default (a map's motion, a run's faults) leave hashes alone
     assert load_spec(MC / "faults_unicycle.yaml").spec_hash == "6407aaa4978060b5"
     assert load_spec(MC / "compare_forest.yaml").spec_hash == "efe2b876fcccda89"

@@ -81,13 +81,19 @@ the same (the robot centre keeps ``r`` from every surface, less 1 mm), made by t
    found one entry there (below). With the thesis's law (5.9) alone (``avoidance.kind =
    "thesis"``) even 2 r was not enough (the quad-field study: 7 violations in 1,000 trials
    between a wall and a sphere 0.53-0.59 m apart, r = 0.25 m): (5.9) is proven for one
-   obstacle, so with two or more obstacles that law is outside the claim. The
-   multi-obstacle law (``"shared"``, the default) had none in the same 1,000 trials.
+   obstacle. The multi-obstacle law (``"shared"``, the default) had none in the same 1,000
+   trials.
 7. **Start and goal**: the start at rest at least ``r + start_margin`` from every surface; a
    static goal at least ``r + exit_margin`` (a goal inside the band keeps the robot pressed
    against the region).
 8. **Plant**: the translational model. The rigid body in the loop relies on the measured
    entry latency (``QuadPreset.rigid_latency``), not on a proof: a smaller latency is outside.
+9. **Avoidance law**: ``"shared"`` with ``hold_pn`` (the default). The thesis's law (5.9)
+   alone is outside the claim even with one obstacle: its argument holds ``||U_n,max||``
+   constant while braking, but with a box of limits it depends on the direction to p_n, which
+   turns as the robot moves, and the margin of (5.2) can then fall at a rate first order in
+   that turn (:mod:`~navstack.control.quad_laws`; regression
+   ``tests/regressions/quad_toward_single_sphere_thesis.yaml``, which still enters).
 
 Measured inside these assumptions: 4,555 random examples (2,961 thesis_sim, 1,594 qdrone;
 2,157 with two or more obstacles) found one entry, a Q-Drone under the adversarial
@@ -98,11 +104,13 @@ failure at first). Each obstacle alone is safe; it is now outside item 6 (it sti
 which its regression test checks, so the assumption stays needed). A second campaign inside
 the assumptions as they now stand, 7,555 examples (4,921 thesis_sim, 2,634 qdrone; 2,325
 with two or more obstacles; the shrinking of its one failure included), found one entry that
-no stated assumption covers: thesis_sim, a single sphere beside the start-goal line, found
+no stated assumption covered: thesis_sim, a single sphere beside the start-goal line, found
 under the ``along`` push (2.3 cm) and shrunk to the ``toward`` push, dt = 10 ms, 1.2 cm deep
 (5 ms: 1.0 cm; 20 ms and a uniform δ: none); ``tests/regressions/
-quad_toward_single_sphere.yaml``, open, a strict expected failure. The claim under a
-worst-case adversarial δ within α is therefore not yet established.
+quad_toward_single_sphere.yaml``. Traced: the switch entered avoidance with the margin at
++2 cm, and (5.9) then lost it at 4 cm/s, all of it through the change of ``||U_n,max||``
+with the turning direction to p_n. Fixed in the controller (item 9): with p_n's own margin
+held it keeps +4 mm (dt 5 ms: +4.7 mm; 20 ms: +5.0 cm).
 Gaps below 2r: 211 ``quad_field_tight`` trials (gaps from 0.10 m) with the multi-obstacle
 command had no entry, too few to relax item 6.
 """
@@ -505,8 +513,17 @@ def check_quad(
             out.append(f"obstacles: {ob.id!r} is not a 3-D sphere or box")
             return out
     out += _moving(spec)  # item 5; the relative-velocity switch is measured, not proven
-    if run.avoidance.kind == "thesis" and len(obstacles) > 1:
-        out.append("avoidance: the thesis law (5.9) alone is proven for one obstacle only")
+    if run.avoidance.kind == "thesis":
+        out.append(
+            "avoidance: the thesis law (5.9) alone is outside the claim (its proof holds"
+            " ||U_n,max|| constant, but the box of limits turns it with the direction to p_n,"
+            " and it is for one obstacle)"
+        )
+    elif not run.avoidance.hold_pn:
+        out.append(
+            "avoidance: hold_pn is off: without p_n's own barrier row the margin of (5.2)"
+            " can fall while braking"
+        )
     limit = a.spacing_factor * r
     worst: tuple[float, str, str] | None = None
     for i, ob in enumerate(obstacles):

@@ -24,6 +24,19 @@ the box of limits that meets them all (a small QP). When U_n,max meets them it i
 unchanged, so with one obstacle (or obstacles far from their thresholds) the law *is* (5.9).
 When no command meets them all (two surfaces closing in from opposite sides), it maximises the
 smallest slack ``min_k (min_δ ġ_k(u) + κ g_k)`` instead.
+
+p_n's own margin (``QuadAvoidanceConfig.hold_pn``, the default): the thesis's argument that
+(5.9) keeps ``d_n - d_m`` from falling treats ``||U_n,max||`` as a constant, but with a box of
+limits it depends on the direction to p_n, which turns as the robot moves (unless it flies
+straight at p_n). Along the motion, at the fixed point p_n, ``d_m`` then changes through
+``D = ||U_n,max|| - α`` at a rate first order in the angle between the velocity and that
+direction, while the braking's slack is second order: (5.9) can lose margin at the boundary
+of (5.2). Measured: a single sphere approached almost head-on under the worst δ loses 4 cm/s
+of margin while braking and enters the region by 1.2 cm
+(``tests/regressions/quad_toward_single_sphere.yaml``). So p_n's row is held to the same
+barrier condition ``min_δ ġ_n >= -κ g_n`` as every other near obstacle, and the QP turns the
+command toward the box's corner (the margin rate's gradient, not U_n,max, is what the corner
+maximises) just enough. ``hold_pn=False`` is the earlier rule: p_n's row no worse than (5.9).
 """
 
 from __future__ import annotations
@@ -194,10 +207,15 @@ class QuadAvoidanceConfig:
     rate : float
         κ of the barrier condition ``ġ_k >= -κ g_k``, 1/s (> 0): how fast another obstacle's
         margin may shrink, relative to its size.
+    hold_pn : bool
+        With ``kind="shared"``: hold p_n's own margin to that condition too, with one obstacle
+        as with several (module docstring); False: p_n's row no worse than (5.9), and one
+        obstacle gets (5.9) unchanged.
     """
 
     kind: AvoidanceKind = "shared"
     rate: float = 2.0
+    hold_pn: bool = True
 
     def __post_init__(self) -> None:
         if self.kind not in ("shared", "thesis"):
@@ -263,8 +281,9 @@ def shared_avoidance_command(
     alpha: Array,
     alpha_max: float,
     rate: float,
+    hold_pn: bool = True,
 ) -> tuple[Array, str]:
-    """The avoidance command with several obstacles near (module docstring).
+    """The avoidance command with obstacles near their thresholds (module docstring).
 
     Parameters
     ----------
@@ -282,6 +301,8 @@ def shared_avoidance_command(
         ``||α||``, m/s².
     rate : float
         κ, 1/s.
+    hold_pn : bool
+        Row 0 (p_n) held to ``ġ_n >= -κ g_n`` like the others; False: no worse than (5.9).
 
     Returns
     -------
@@ -294,10 +315,10 @@ def shared_avoidance_command(
     c, grad = margin_rate(position, velocity, points, u_max, alpha_max)
     worst_delta = np.abs(grad) @ np.asarray(alpha, dtype=float)  # max over |δ_i| <= α_i
     floor = -rate * np.asarray(margins, dtype=float)
-    # p_n: no worse than (5.9) itself (the thesis's argument covers it)
-    floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
+    if not hold_pn:  # p_n: no worse than (5.9) itself (the earlier rule)
+        floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
     need = floor - c + worst_delta  # rows: grad_k · u >= need_k
-    if np.all(grad[1:] @ u_n >= need[1:] - 1e-12):
+    if np.all(grad @ u_n >= need - 1e-12):
         return u_n, "thesis"
     eye = np.eye(3)
     box_c = np.vstack([eye, -eye])

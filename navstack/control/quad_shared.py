@@ -28,11 +28,12 @@ margin is within :data:`TIE` of the best coarse sample of every candidate (mirro
 set-ups have two minima, and alternating between them would make U_n,max alternate every
 tick); the switch decisions never use it, they search on their own. With other obstacles
 near their thresholds (``QuadAvoidanceConfig(kind="shared")``, the default) U_n,max is replaced
-by the closest command that keeps each of their braking margins from falling too fast
-(:func:`~navstack.control.quad_laws.shared_avoidance_command`; unchanged when U_n,max already
-does, so with one obstacle this is (5.9)), and another obstacle whose refined margin is below
-p_n's by more than :data:`TIE` takes over as p_n. The command finally goes through the velocity
-cut-off of section 6.1 (:meth:`QuadSharedController.velocity_cutoff`).
+by the closest command that keeps each of their braking margins, p_n's own included, from
+falling too fast (:func:`~navstack.control.quad_laws.shared_avoidance_command`; unchanged when
+U_n,max already does; p_n's own row is there because the box of limits makes ``||U_n,max||``
+turn with ``p - p_n``, which (5.9) alone does not account for), and another obstacle whose
+refined margin is below p_n's by more than :data:`TIE` takes over as p_n. The command finally
+goes through the velocity cut-off of section 6.1 (:meth:`QuadSharedController.velocity_cutoff`).
 
 Only obstacles that can matter are searched: a surface point can have ``d_k - d_m,k <= c``
 only inside a ball ahead of the robot (:meth:`QuadSharedController.sensing_ball`); FCL
@@ -494,7 +495,14 @@ class QuadSharedController:
         if zeta == 1 and worst is not None:
             normal = worst_normal(candidates, worst)
             u = avoidance_command(p, p_n, normal, self.u_max)
-            if near:  # several obstacles near their thresholds (quad_laws)
+            # p_n's own margin held too (quad_laws: the box makes ||U_n,max|| turn with p - p_n);
+            # not for a moving p_n, whose margin rate would need v - v_o (outside the proof)
+            hold = (
+                self.config.avoidance.kind == "shared"
+                and self.config.avoidance.hold_pn
+                and not np.any(_velocity_of(candidates, worst.obstacle_id))
+            )
+            if near or hold:  # obstacles near their thresholds (quad_laws)
                 u, _ = shared_avoidance_command(
                     p,
                     v,
@@ -505,6 +513,7 @@ class QuadSharedController:
                     self.alpha,
                     self.alpha_max,
                     self.config.avoidance.rate,
+                    hold_pn=hold,
                 )
             # reference of the unsafe mode: p_n moving with the tangential velocity (section 5.2)
             error = np.concatenate([p_n - p, -(v @ e) * e])

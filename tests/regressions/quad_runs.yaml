@@ -32,21 +32,36 @@ quad_field_826_thesis:
     m from it (r = 0.25 m); assumption: (5.9) alone is proven for one obstacle'
 quad_toward_single_sphere:
   avoidance: shared
-  direction:
+  direction: &id001
   - 0.0
   - 0.0
   - 0.0
   dt: 0.01
   duration: 4.0
   enters: false
-  expect: open
+  expect: safe
   mode: toward
   preset: thesis_sim
   seed: 0
   why: 'hypothesis quad campaign (seed 22), shrunk: thesis_sim, r = 0.25 m, one sphere
     (r 0.5 m) beside the start-goal line, adversarial push toward the nearest surface
-    (every component of -delta at its bound), dt 0.01 s: enters by 1.2 cm; open (inside
-    the stated assumptions, not yet fixed or explained)'
+    (every component of -delta at its bound), dt 0.01 s: entered by 1.2 cm; fixed
+    in the controller: the box of limits turns ||U_n,max|| with the direction to p_n
+    and (5.9) lost 4 cm/s of margin while braking; with p_n''s own margin held (QuadAvoidanceConfig.hold_pn)
+    it keeps +4 mm'
+quad_toward_single_sphere_thesis:
+  avoidance: thesis
+  direction: *id001
+  dt: 0.01
+  duration: 4.0
+  enters: true
+  expect: outside_assumptions
+  mode: toward
+  preset: thesis_sim
+  seed: 0
+  why: 'quad_toward_single_sphere with the thesis law (5.9) alone: enters by 1.2 cm;
+    assumption: (5.9) alone is outside the claim (its proof holds ||U_n,max|| constant
+    while braking, the box of limits does not)'
 quad_toward_squeeze:
   avoidance: shared
   direction:
@@ -55,13 +70,15 @@ quad_toward_squeeze:
   - 0.0
   dt: 0.01
   duration: 6.0
-  enters: true
+  enters: false
   expect: outside_assumptions
   mode: toward
   preset: qdrone
   seed: 0
   why: 'hypothesis quad campaign (seed 12), shrunk: Q-Drone, r = 0.31 m, a sphere
     and a box that overlap (one non-convex wall with a crease), adversarial push toward
-    the nearest surface (every component of -delta at its bound), dt 0.01 s: enters
-    by 1.3 cm; each obstacle alone is safe; assumption: quad obstacles that touch
-    or overlap form a non-convex wall, outside the claim'
+    the nearest surface (every component of -delta at its bound), dt 0.01 s: entered
+    by 1.3 cm with the earlier law; each obstacle alone is safe; with p_n''s own margin
+    held (hold_pn, the fix of quad_toward_single_sphere) it keeps +8.6 mm; assumption
+    kept (too little evidence to relax it): quad obstacles that touch or overlap form
+    a non-convex wall, outside the claim'
