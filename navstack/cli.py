@@ -263,8 +263,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="inject a fault (repeat for several): dropout=K (K ticks without detections, "
         "starting with probability dropout_rate=P per delivered reading, default 0.02; "
         "dropout_hold=1 is the mitigation: the stack re-uses the last reading through it), "
-        "latency=K (detections K ticks old), noise=S (sensor noise bound S x 0.1 r; unicycle), "
-        "disturbance=S (realised disturbance bound S x alpha), accel=S (actuators deliver a "
+        "latency=K (detections K ticks old), noise=S (sensor noise bound S x 0.1 r; the quad "
+        "perceives each obstacle displaced by up to S x 0.1 r), "
+        "disturbance=S (realised disturbance bound S x alpha), disturbance_hold=1 (the "
+        "disturbance held at its bound, signs drawn once, instead of drawn afresh each tick; "
+        "alone it stays inside the assumptions), accel=S (actuators deliver a "
         "fraction S in (0, 1] of the acceleration the proof needs; quad: of u_max), period=M "
         "(the controller updates every M ticks, with period M dt, and holds its command); the "
         "controller keeps assuming the run's own bounds",
@@ -430,7 +433,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     )
     faults = _faults(args)
     if faults.active:
-        print(f"  faults: {faults.label} (outside the proof's assumptions)")
+        print(f"  faults: {faults.label} ({_fault_scope(faults)})")
     if args.no_plan:
         return _run_without_plan(args, spec)
     planner = _preset(args)
@@ -487,6 +490,12 @@ def _quad_run_spec(args: argparse.Namespace, spec: MapSpec) -> QuadRunSpec:
     return replace(run, **changes)  # type: ignore[arg-type]
 
 
+def _fault_scope(faults: FaultConfig) -> str:
+    if faults.outside_assumptions:
+        return "outside the proof's assumptions"
+    return "a held disturbance within its bound: inside the assumptions"
+
+
 def _run_quad(args: argparse.Namespace, spec: MapSpec) -> int:
     run = _quad_run_spec(args, spec)
     print(
@@ -494,7 +503,7 @@ def _run_quad(args: argparse.Namespace, spec: MapSpec) -> int:
         f"r = {spec.robot_radius:g} m, seed {args.seed}"
     )
     if run.faults.active:
-        print(f"  faults: {run.faults.label} (outside the proof's assumptions)")
+        print(f"  faults: {run.faults.label} ({_fault_scope(run.faults)})")
     mission = run_quad_mission(
         spec,
         run,

@@ -145,8 +145,9 @@ class QuadRunSpec:
         ``rigid_latency`` for the rigid body (replaces ``switch.latency``).
     faults : FaultConfig
         Injected faults (:mod:`navstack.sim.faults`, :mod:`navstack.sim.quad_faults`): none
-        by default. ``noise`` does not apply (the quad senses exact geometry) and ``accel``
-        needs the translational plant (it scales the plant's u_max).
+        by default. ``noise`` displaces the sensed obstacles (the quad's assumptions have
+        exact sensing) and ``accel`` needs the translational plant (it scales the plant's
+        u_max).
     layer : str
         Avoidance layer by :data:`QUAD_LAYERS` name (default ``"shared"``, chapter 5);
         ``switch`` and ``latency`` set the shared controller only.
@@ -184,10 +185,6 @@ class QuadRunSpec:
             x = getattr(self, n)
             if not (math.isfinite(x) and x > 0):
                 raise ConfigError(f"{n} must be > 0, got {x}")
-        if self.faults.noise is not None:
-            raise ConfigError(
-                "fault noise: the quad-rotor senses exact obstacle geometry (no noise model)"
-            )
         if self.faults.accel is not None and self.plant != "translational":
             raise ConfigError("fault accel: scaling u_max needs the translational plant")
 
@@ -378,11 +375,12 @@ def run_quad(
     if f.accel is not None:  # the plant delivers less than the controller brakes with
         u = model.u_max
         model = replace(model, u_max=(u[0] * f.accel, u[1] * f.accel, u[2] * f.accel))
-    disturbance = InputDisturbance(alpha=alpha, kind=run.disturbance)
+    kind = "constant" if f.disturbance_hold else run.disturbance  # held at ±α_i
+    disturbance = InputDisturbance(alpha=alpha, kind=kind)
     rng = np.random.default_rng(run.seed)
     start = np.asarray(spec.start, dtype=float)
     sensor = QuadObstacleSensor(world, spec.robot_radius)
-    if f.dropout or f.latency:
+    if f.dropout or f.latency or f.noise:
         sensor = FaultyQuadSensor(sensor, f, fault_rng(run.seed))
     if f.period > 1:
         controller = HeldQuadController(layer, f.period)

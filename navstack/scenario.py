@@ -36,6 +36,7 @@ from navstack.sim.faults import (
     FaultConfig,
     FaultySensor,
     fault_rng,
+    held,
     wrap_unicycle_layer,
 )
 from navstack.sim.result import SimResult
@@ -274,4 +275,4 @@ def _faulted_parts(spec: MapSpec, run: RunSpec) -> tuple[AvoidanceLayer, RangeSe
         v_limit=run.robot.v_limit,
         omega_limit=run.robot.omega_limit,
     )
-    return controller, sensor, thesis_disturbance(run.law, bound)
+    return controller, sensor, held(thesis_disturbance(run.law, bound), f)

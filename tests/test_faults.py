@@ -213,6 +213,38 @@ def test_scaled_disturbance_and_noise_exceed_what_the_controller_assumes() -> No
     assert THESIS_ALPHA < np.abs(deltas[:, 0]).max() <= 4.0 * THESIS_ALPHA
 
 
+def test_a_held_disturbance_stays_at_its_bound_for_the_whole_run() -> None:
+    spec = _map()
+    run = _short(faults=FaultConfig(disturbance_hold=True, disturbance=3.0))
+    _, _, dist = _faulted_parts(spec, run)
+    deltas = dist.sample(np.random.default_rng(5), 500)
+    bound = np.array([3.0 * THESIS_ALPHA, 0.0, 3.0 * THESIS_ALPHA])  # saturation law: no slip
+    assert np.array_equal(np.abs(deltas), np.tile(bound, (500, 1)))  # at ± the bound, held
+    assert np.all(deltas == deltas[0])
+    again = dist.sample(np.random.default_rng(5), 500)
+    assert np.array_equal(deltas, again)  # the signs come from the run's generator
+    signs = {tuple(np.sign(dist.sample(np.random.default_rng(s), 1)[0])) for s in range(40)}
+    assert len(signs) == 4  # both signs of both non-zero components occur
+    # a run with it differs from the per-tick draws at the same bound
+    fresh = run_unicycle(spec, _short(faults=FaultConfig(disturbance=3.0)))
+    assert not _same(fresh, run_unicycle(spec, run))
+
+
+def test_a_held_disturbance_within_its_bound_is_inside_the_assumptions() -> None:
+    from navstack.control.assumptions import check_unicycle
+
+    spec = _map()
+    alone = FaultConfig(disturbance_hold=True)
+    assert alone.active == ("disturbance_hold",) and not alone.outside_assumptions
+    assert check_unicycle(spec, _short(faults=alone)) == []
+    scaled = FaultConfig(disturbance_hold=True, disturbance=2.0)
+    assert scaled.outside_assumptions
+    assert check_unicycle(spec, _short(faults=scaled)) == ["fault disturbance: bound 2 α"]
+    assert faults_from_mapping({"disturbance_hold": 1}).disturbance_hold is True
+    with pytest.raises(ConfigError, match=r"^fault disturbance_hold must be true or false, got 2$"):
+        faults_from_mapping({"disturbance_hold": 2})
+
+
 def test_no_fault_reproduces_the_unfaulted_run_bit_for_bit() -> None:
     spec = _map()
     base = run_unicycle(spec, _short())

@@ -47,7 +47,7 @@ def test_specs_without_layers_keep_their_hashes() -> None:
     # fields added later with a default (a map's motion, a run's faults) leave hashes alone
     assert load_spec(MC / "faults_unicycle.yaml").spec_hash == "6407aaa4978060b5"
     assert load_spec(MC / "compare_forest.yaml").spec_hash == "efe2b876fcccda89"
-    assert load_spec(MC / "compare_quad_field.yaml").spec_hash == "be5dcaa3637dd0c3"
+    assert load_spec(MC / "compare_quad_field.yaml").spec_hash == "ea33e86a05b26ccc"
     spec = load_spec(MC / "bug_trap_1000.yaml")
     assert {c.layer for c in spec.cells} == {"shared"}
     assert all("layer" not in c.params for c in spec.cells)

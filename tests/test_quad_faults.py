@@ -1,5 +1,5 @@
-"""Fault injection on the quad-rotor: dropout, latency, held command, scaled disturbance and
-u_max, bit-for-bit without faults, and the spec's checks."""
+"""Fault injection on the quad-rotor: dropout, latency, noise, held command, scaled and held
+disturbance, scaled u_max, bit-for-bit without faults, and the spec's checks."""
 
 from __future__ import annotations
 
@@ -100,9 +100,45 @@ def test_scaled_disturbance_exceeds_alpha_and_scaled_u_max_is_delivered() -> Non
     assert np.any(np.abs(u) > 0.5 * u_max + 0.1)  # the controller asked for more
 
 
+def test_a_held_quad_disturbance_is_constant_at_alpha() -> None:
+    spec, run = _fig6_1(faults=FaultConfig(disturbance_hold=True, disturbance=2.0))
+    res = run_quad(spec, run)
+    vmax = np.asarray(run.model.v_max)
+    alpha = np.asarray(run.model.alpha)
+    u_max = np.asarray(run.model.u_max)
+    a, u = _realised_accel(res, run.dt, vmax)
+    delta = np.clip(u, -u_max, u_max) - a  # p̈ = u - δ (4.1)
+    assert np.allclose(np.abs(delta), 2.0 * alpha, atol=1e-6)  # at ± 2 α on every axis
+    assert np.allclose(delta, delta[0], atol=1e-6)  # the same vector every tick
+
+
+def test_quad_noise_displaces_each_sensed_obstacle_within_its_bound() -> None:
+    spec, run = _fig6_1(faults=FaultConfig(noise=4.0))
+    world = World.from_map(spec, include_unplanned=True)
+    inner = QuadObstacleSensor(world, spec.robot_radius)
+    sensor = FaultyQuadSensor(inner, run.faults, fault_rng(run.seed))
+    bound = 4.0 * 0.1 * spec.robot_radius
+    p = np.asarray(spec.start, dtype=float)
+    exact = {c.region.obstacle_id: c for c in inner.sense(p, 50.0)}
+    shifts = []
+    for _ in range(200):
+        for c in sensor.sense(p, 50.0):
+            e = exact[c.region.obstacle_id]
+            q = np.asarray(spec.goal, dtype=float)
+            d_noisy, _ = c.region.signed_distance(q)
+            d_true, _ = e.region.signed_distance(q)
+            assert abs(d_noisy - d_true) <= bound + 1e-9  # a displacement within the ball
+            assert c.clearance <= e.clearance  # the skipping bound stays a lower bound
+            shifts.append(e.clearance - c.clearance)
+    assert max(shifts) > 0.8 * bound and min(shifts) < 0.2 * bound  # fills the ball
+    # a run under it is outside the assumptions, and differs from the exact one
+    from navstack.control.assumptions import check_quad
+
+    assert check_quad(spec, run) == ["fault noise: bound 4 x 0.1 r"]
+    assert not np.array_equal(run_quad(spec, run).position, run_quad(*_fig6_1()).position)
+
+
 def test_quad_run_spec_rejects_the_faults_it_cannot_have() -> None:
-    with pytest.raises(ConfigError, match="fault noise: the quad-rotor senses exact"):
-        QuadRunSpec(faults=FaultConfig(noise=2.0))
     with pytest.raises(ConfigError, match="fault accel: scaling u_max needs the translational"):
         QuadRunSpec(plant="rigid", faults=FaultConfig(accel=0.5))
 
@@ -120,7 +156,7 @@ def _doc(faults: object) -> dict[str, Any]:
     }
 
 
-def test_quad_spec_faults_parse_flag_and_reject_noise() -> None:
+def test_quad_spec_faults_parse_flag_and_reject_accel_on_the_rigid_body() -> None:
     spec = parse_spec(_doc({"choice": [{}, {"accel": 0.5}, {"period": 10}]}), "q.yaml")
     cell, kind = spec.cells[0], get_kind("quad_mission")
     seen = {}
@@ -130,6 +166,8 @@ def test_quad_spec_faults_parse_flag_and_reject_noise() -> None:
     assert seen["none"] == ""
     assert seen["accel=0.5"] == "fault accel: 0.5 x the acceleration the proof needs"
     assert seen["period=10"] == "fault period: control period 10 x 0.01 s"
+    doc = _doc({"accel": 0.5})
+    doc["params"]["plant"] = "rigid"
     with pytest.raises(NavstackError) as info:
-        parse_spec(_doc({"noise": 2}), "q.yaml")
-    assert str(info.value).startswith("q.yaml: params.faults: fault noise: the quad-rotor")
+        parse_spec(doc, "q.yaml")
+    assert str(info.value).startswith("q.yaml: params.faults: fault accel: scaling u_max")

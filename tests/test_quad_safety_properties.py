@@ -39,7 +39,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from numpy.typing import NDArray
 
-from navstack.control.assumptions import QuadAssumptions, check_quad
+from navstack.control.assumptions import QuadAssumptions, check_quad, surface_distance_3d
 from navstack.control.quad_laws import QuadAvoidanceConfig, StaticGoal
 from navstack.control.quad_sensing import QuadObstacleSensor
 from navstack.quad_scenario import QuadRunSpec, build_quad_controller
@@ -58,7 +58,9 @@ TOLERANCE = 1e-3
 
 _ENV = os.environ.get("NAVSTACK_HYPOTHESIS_EXAMPLES")
 EXAMPLES = int(_ENV) if _ENV else 24
-ASSUME = QuadAssumptions()
+ASSUME = QuadAssumptions(allow_touching=os.environ.get("NAVSTACK_QUAD_TOUCHING") == "1")
+"""The claim's assumptions; ``NAVSTACK_QUAD_TOUCHING=1`` (campaigns only) also draws obstacles
+that touch or overlap, to measure whether item 6's crease rule is still needed."""
 MODES = ("uniform", "constant", "extreme", "toward", "along")
 _RECORD = os.environ.get("NAVSTACK_HYPOTHESIS_RECORD")
 """A file to append one JSON line per example to (preset, mode, margin, seconds): campaigns."""
@@ -234,12 +236,19 @@ def test_quad_avoidance_region_never_entered(case: QuadCase) -> None:
             "mode": case.mode,
             "dt": case.run.dt,
             "obstacles": len(case.spec.obstacles),
+            "touching": _touching_pairs(case.spec),
             "margin": margin,
             "seconds": time.perf_counter() - t0,
         }
         with open(_RECORD, "a") as f:
             f.write(json.dumps(line) + "\n")
     assert margin >= -TOLERANCE, f"entered the avoidance region by {-margin:.4g} m"
+
+
+def _touching_pairs(spec: MapSpec) -> int:
+    """Pairs of obstacles whose surfaces touch or overlap."""
+    obs = spec.all_obstacles
+    return sum(surface_distance_3d(a, b) <= 1e-9 for i, a in enumerate(obs) for b in obs[i + 1 :])
 
 
 def _obstacle_yaml(ob: Obstacle) -> dict[str, Any]:
@@ -327,7 +336,7 @@ def test_quad_regressions(name: str, case: QuadCase, expect: str, enters: bool) 
     """Each saved counterexample: safe now (fixed), outside the assumptions (and, where
     ``enters`` is set, still entering the region: the assumption is needed), or ``open``
     (inside the assumptions and still entering: a strict expected failure, so a fix shows)."""
-    violations = check_quad(case.spec, case.run, ASSUME)
+    violations = check_quad(case.spec, case.run)
     if expect == "outside_assumptions":
         assert violations, f"{name} should violate a stated assumption"
         if enters:

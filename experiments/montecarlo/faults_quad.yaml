@@ -3,13 +3,14 @@
 # flying at the goal. Each trial draws one fault and size (about 40 trials each); {} is the
 # unfaulted baseline. Sizes: dropout and latency in ticks (dropouts start with probability
 # 0.02 per delivered reading), disturbance in multiples of alpha, accel as the fraction of
-# u_max the plant delivers (the controller brakes with the full u_max), period in ticks. The
-# quad senses exact geometry, so there is no noise fault.
+# u_max the plant delivers (the controller brakes with the full u_max), period in ticks,
+# noise in multiples of 0.1 r (each sensed obstacle displaced within a ball of that radius,
+# fresh each reading; the quad's assumptions have exact sensing).
 name: faults_quad
-description: Fig 6.3, translational model, one fault per trial (5 faults x 4 sizes + none)
+description: Fig 6.3, translational model, one fault per trial (6 faults x 4 sizes + none)
 kind: quad_mission
 master_seed: 8
-trials: 840
+trials: 1000
 batch_size: 10
 scenarios: [maps/fig6_3.yaml]
 laws: [chapter5]
@@ -26,6 +27,10 @@ params:
       - {latency: 10}
       - {latency: 20}
       - {latency: 50}
+      - {noise: 2}
+      - {noise: 4}
+      - {noise: 8}
+      - {noise: 16}
       - {disturbance: 3}
       - {disturbance: 10}
       - {disturbance: 30}

@@ -374,11 +374,16 @@ class QuadAssumptions:
         Smallest gap between two obstacle surfaces that do not touch, in units of r.
     start_margin : float
         Clearance beyond r the start (at rest) needs, m.
+    allow_touching : bool
+        Let obstacles that touch or overlap pass item 6 (False, the claim: they form a wall
+        with a crease). True measures whether that rule is still needed: the property tests'
+        campaign switch ``NAVSTACK_QUAD_TOUCHING=1``.
     """
 
     max_dt: float = 0.02
     spacing_factor: float = 2.0
     start_margin: float = 0.02
+    allow_touching: bool = False
 
     def __post_init__(self) -> None:
         for n in ("max_dt", "spacing_factor", "start_margin"):
@@ -507,6 +512,7 @@ def check_quad(
         need_lat = QUAD_PRESETS.get(run.preset)().rigid_latency
         if sw.latency < need_lat:
             out.append(f"latency: {sw.latency:g} s is below the rigid body's {need_lat:g} s")
+    out += run.faults.reasons(run.dt)  # an injected fault breaks an assumption by design
     obstacles = spec.all_obstacles
     for ob in obstacles:
         if not (isinstance(ob, Sphere) or (isinstance(ob, Box) and ob.dim == 3)):
@@ -529,6 +535,8 @@ def check_quad(
     for i, ob in enumerate(obstacles):
         for ob2 in obstacles[i + 1 :]:
             d = surface_distance_3d(ob, ob2)
+            if a.allow_touching and d <= _TOUCH:
+                continue
             if d < limit and (worst is None or d < worst[0]):
                 worst = (d, ob.id, ob2.id)
     if worst is not None:

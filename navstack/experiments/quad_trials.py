@@ -63,7 +63,7 @@ _PARAMS: dict[str, str] = {
     "duration": "time limit, s (default: the scenario's)",
     "acceptance_radius": "waypoint acceptance radius, m (default 1)",
     "unplanned": "map, none, or {placement: random, count, radius, margin, gap, speed, heading}",
-    "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (no noise; default none)",
+    "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (default none)",
 }
 
 
@@ -98,7 +98,7 @@ def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
 
 
 def _check_quad_faults(faults: FaultConfig, plant: str) -> None:
-    """What a quad run spec rejects (``noise``; ``accel`` with the rigid body)."""
+    """What a quad run spec rejects (``accel`` with the rigid body)."""
     replace(QuadRunSpec(), plant="rigid" if plant == "rigid" else "translational", faults=faults)
 
 

@@ -15,12 +15,18 @@ without touching the closed loops (:func:`~navstack.sim.simulate`,
 - **noise** s: the sensor's closest-point error bound becomes ``s`` times the stated bound
   :data:`STATED_NOISE_FRACTION` ``r`` (unicycle assumption 2, ``η <= 0.1 r``); the controller
   still assumes the run's own ``sensor_noise``. The noise is drawn as usual (the run's
-  generator; only its size changes).
+  generator; only its size changes). Quad-rotor (exact sensing assumed): each sensed obstacle
+  displaced by up to ``s`` × 0.1 r (:mod:`navstack.sim.quad_faults`).
 - **disturbance** s: the realised disturbance bound becomes ``s α``; the controller still
   assumes the run's bound. Unicycle: α = :data:`THESIS_ALPHA` = 0.03 m/s, rad/s, the bound
   of the thesis's experiments (section 3.1, ``|δ_i| <= α`` of (2.15)) and the run's default
   (the laws' robust gain, also called α in (2.25), is 0.3: another number). Quad-rotor: the
   preset's α_i of (4.1). The draws are the run's own, scaled.
+- **disturbance_hold** (true/false, with or without ``disturbance``): the disturbance is
+  *held* instead of drawn afresh each tick: every component at ± its (possibly scaled) bound,
+  the signs drawn once per run from the run's generator (:class:`HeldDisturbance`; the
+  quad-rotor's ``disturbance="constant"``). A fresh draw per tick averages out over a braking
+  manoeuvre; a held one does not, so it is the fault that finds where the margin really ends.
 - **accel** s: the actuators deliver only a fraction ``s`` of what the proof needs. Unicycle
   (kinematic, (2.1)): the proof assumes any admissible command takes effect within one tick,
   i.e. accelerations up to ``2 v_limit / dt`` and ``2 ω_limit / dt`` (a full reversal in one
@@ -47,12 +53,13 @@ from dataclasses import dataclass, fields
 from typing import Any, NamedTuple
 
 import numpy as np
+from numpy.typing import NDArray
 
 from navstack.control.layer import AvoidanceLayer, LayerConfig
 from navstack.control.shared import ControlInfo
 from navstack.errors import ConfigError
 from navstack.registry import unknown_name_message
-from navstack.robots.unicycle import UnicycleCommand, UnicycleState
+from navstack.robots.unicycle import Disturbance, UnicycleCommand, UnicycleState
 from navstack.sensors.range_sensor import Detection, RangeSensor, SensorReading
 from navstack.world.fcl_world import World
 
@@ -64,8 +71,10 @@ __all__ = [
     "FaultConfig",
     "FaultySensor",
     "HeldCommandLayer",
+    "HeldDisturbance",
     "RateLimitedLayer",
     "fault_rng",
+    "held",
     "parse_fault_option",
     "wrap_unicycle_layer",
 ]
@@ -82,6 +91,7 @@ FAULT_STREAM = 0xFA17
 """Second word of the fault generator's seed (:func:`fault_rng`)."""
 
 _WHOLE = ("dropout", "latency", "period")
+_FLAGS = ("dropout_hold", "disturbance_hold")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -103,6 +113,9 @@ class FaultConfig:
         Sensor noise bound as a multiple of ``0.1 r`` (None: the run's own).
     disturbance : float or None
         Realised disturbance bound as a multiple of α (None: the run's own).
+    disturbance_hold : bool
+        The realised disturbance held at ± its bound for the whole run (signs drawn once)
+        instead of a fresh uniform draw each tick.
     accel : float or None
         Actuator capability as a fraction of what the proof needs, in (0, 1] (None: full).
     period : int
@@ -115,6 +128,7 @@ class FaultConfig:
     latency: int = 0
     noise: float | None = None
     disturbance: float | None = None
+    disturbance_hold: bool = False
     accel: float | None = None
     period: int = 1
 
@@ -124,10 +138,9 @@ class FaultConfig:
             low = 1 if n == "period" else 0
             if isinstance(v, bool) or not isinstance(v, int) or v < low:
                 raise ConfigError(f"fault {n} must be a whole number >= {low} of ticks, got {v!r}")
-        if not isinstance(self.dropout_hold, bool):
-            raise ConfigError(
-                f"fault dropout_hold must be true or false, got {self.dropout_hold!r}"
-            )
+        for n in ("dropout_hold", "disturbance_hold"):
+            if not isinstance(getattr(self, n), bool):
+                raise ConfigError(f"fault {n} must be true or false, got {getattr(self, n)!r}")
         p = self.dropout_rate
         if isinstance(p, bool) or not isinstance(p, int | float) or not 0 < p <= 1:
             raise ConfigError(f"fault dropout_rate must be a probability in (0, 1], got {p!r}")
@@ -156,9 +169,17 @@ class FaultConfig:
         for n in ("noise", "disturbance", "accel"):
             if getattr(self, n) is not None:
                 out.append(n)
+            if n == "disturbance" and self.disturbance_hold:
+                out.append("disturbance_hold")
         if self.period > 1:
             out.append("period")
         return tuple(out)
+
+    @property
+    def outside_assumptions(self) -> bool:
+        """Whether an active fault breaks a stated assumption (a held δ within its bound,
+        ``disturbance_hold`` alone, does not)."""
+        return any(n != "disturbance_hold" for n in self.active)
 
     def as_dict(self) -> dict[str, float | int | bool]:
         """The switches that differ from the defaults (JSON-ready; ``{}``: no fault)."""
@@ -179,7 +200,11 @@ class FaultConfig:
         return ",".join(f"{k}={v:g}" for k, v in d.items()) if d else "none"
 
     def reasons(self, dt: float) -> list[str]:
-        """One line per active fault, naming it and its size (for ``assumptions()``)."""
+        """One line per active fault, naming it and its size (for ``assumptions()``).
+
+        ``disturbance_hold`` alone has none: a held δ within its bound is one of the
+        realisations the assumptions allow (with ``disturbance`` above 1 the scale is named).
+        """
         out = []
         if self.dropout > 0:
             out.append(
@@ -216,7 +241,7 @@ def faults_from_mapping(data: Mapping[str, object]) -> FaultConfig:
     for name, value in data.items():
         if name not in FAULT_NAMES:
             raise ConfigError(unknown_name_message("fault", str(name), list(FAULT_NAMES)))
-        if name == "dropout_hold" and not isinstance(value, bool) and value in (0, 1):
+        if name in _FLAGS and not isinstance(value, bool) and value in (0, 1):
             value = bool(value)  # --fault dropout_hold=1
         if (
             name in _WHOLE
@@ -256,6 +281,27 @@ def fault_rng(seed: int) -> np.random.Generator:
     """The fault stream of a run: seeded from ``(seed, FAULT_STREAM)``, independent of the
     run's own ``default_rng(seed)``."""
     return np.random.default_rng([int(seed), FAULT_STREAM])
+
+
+@dataclass(frozen=True)
+class HeldDisturbance(Disturbance):
+    """A unicycle disturbance held for the whole run: every component at ± its bound, the
+    signs drawn once (the ``disturbance_hold`` fault; :class:`Disturbance` draws afresh)."""
+
+    def sample(self, rng: np.random.Generator, n: int) -> NDArray[np.float64]:
+        """``n`` equal rows, shape (n, 3): ``(±forward, ±lateral, ±angular)``."""
+        signs = rng.choice([-1.0, 1.0], size=3)
+        row = signs * np.asarray(self.bounds, dtype=float)
+        return np.asarray(np.tile(row, (n, 1)), dtype=np.float64)
+
+
+def held(disturbance: Disturbance, faults: FaultConfig) -> Disturbance:
+    """``disturbance`` as a :class:`HeldDisturbance` if ``faults.disturbance_hold``, else as is."""
+    if not faults.disturbance_hold:
+        return disturbance
+    return HeldDisturbance(
+        forward=disturbance.forward, lateral=disturbance.lateral, angular=disturbance.angular
+    )
 
 
 class DropoutLatency:

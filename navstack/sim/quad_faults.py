@@ -1,19 +1,27 @@
 """Fault injection for the quad-rotor loop (:mod:`navstack.sim.faults` describes the faults).
 
-- :class:`FaultyQuadSensor`: dropout and latency of the obstacle candidates (the true
-  clearance the metrics use is always current).
+- :class:`FaultyQuadSensor`: dropout, latency and noise of the obstacle candidates (the
+  true clearance the metrics use is always current).
 - :class:`HeldQuadController`: the control-period fault, holding the chapter-5 command for
   ``m`` ticks.
 
 The disturbance fault scales the preset's α in the drawn
 :class:`~navstack.robots.quad_translational.InputDisturbance`, the accel fault the plant's
-``u_max`` (:func:`~navstack.quad_scenario.run_quad`). The quad's sensing returns exact
-obstacle geometry (no closest-point noise model), so the noise fault is the unicycle's only.
+``u_max`` (:func:`~navstack.quad_scenario.run_quad`), and ``disturbance_hold`` makes the
+disturbance kind ``"constant"``.
+
+Noise: the quad's assumptions have exact sensing (its controller has no noise margin). The
+noise fault ``s`` perceives each candidate obstacle displaced by a vector drawn uniformly in
+the ball of radius ``s`` × :data:`~navstack.sim.faults.STATED_NOISE_FRACTION` ``r`` (the
+unicycle's stated bound as the unit), fresh each reading, from the fault stream; the
+candidate's clearance bound is lowered by the displacement, so the controller's skipping
+stays consistent with what it is told. Any ``s > 0`` is outside the assumptions.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -21,10 +29,10 @@ from numpy.typing import NDArray
 
 from navstack.control.quad_laws import ReferenceSource
 from navstack.control.quad_layer import QuadAvoidanceLayer, QuadLayerConfig
-from navstack.control.quad_sensing import Candidate, QuadObstacleSensor
+from navstack.control.quad_sensing import Candidate, QuadObstacleSensor, ShiftedRegion
 from navstack.control.quad_shared import QuadControlInfo
 from navstack.errors import ConfigError
-from navstack.sim.faults import DropoutLatency, FaultConfig
+from navstack.sim.faults import STATED_NOISE_FRACTION, DropoutLatency, FaultConfig
 
 Array = NDArray[np.float64]
 
@@ -32,18 +40,19 @@ __all__ = ["FaultyQuadSensor", "HeldQuadController", "HeldQuadMemory"]
 
 
 class FaultyQuadSensor(QuadObstacleSensor):
-    """The quad's obstacle queries through a dropout and latency pattern.
+    """The quad's obstacle queries through a dropout and latency pattern, with noise.
 
     :meth:`sense` must be called once per tick (the loop does). During a dropout it returns
     no candidates; with latency ``k`` it returns the candidates sensed ``k`` ticks ago (their
-    ``origin`` is where the robot was then, so the controller's bounds stay consistent).
+    ``origin`` is where the robot was then, so the controller's bounds stay consistent); with
+    noise each candidate is displaced (module docstring).
 
     Parameters
     ----------
     inner : QuadObstacleSensor
         The sensor.
     faults : FaultConfig
-        ``dropout``, ``dropout_rate``, ``latency``.
+        ``dropout``, ``dropout_rate``, ``latency``, ``noise``.
     rng : numpy.random.Generator
         The fault stream (:func:`~navstack.sim.faults.fault_rng`).
     """
@@ -60,11 +69,27 @@ class FaultyQuadSensor(QuadObstacleSensor):
         )
         self.inner = inner
         self._pattern = DropoutLatency(faults, rng)
+        self._rng = rng
+        scale = 0.0 if faults.noise is None else faults.noise
+        self._noise = scale * STATED_NOISE_FRACTION * inner.r  # m
 
     def sense(self, position: Sequence[float] | np.ndarray, horizon: float) -> list[Candidate]:
         """This tick's candidates through the fault pattern."""
-        got = self._pattern.deliver(self.inner.sense(position, horizon))
+        got = self._pattern.deliver(self._noisy(self.inner.sense(position, horizon)))
         return list(got) if isinstance(got, list) else []
+
+    def _noisy(self, cands: list[Candidate]) -> list[Candidate]:
+        """Each candidate displaced uniformly within the noise ball (none: unchanged)."""
+        if self._noise <= 0.0:
+            return cands
+        out = []
+        for c in cands:
+            x = self._rng.normal(size=3)
+            x *= self._noise * float(self._rng.random()) ** (1.0 / 3.0) / np.linalg.norm(x)
+            region = ShiftedRegion(c.region, x)
+            off = float(np.linalg.norm(x))
+            out.append(replace(c, region=region, clearance=c.clearance - off))
+        return out
 
 
 class HeldQuadMemory(NamedTuple):
