@@ -8,7 +8,10 @@ shared controller (preset ``thesis_sim``, 100 Hz). Reported per N (best of ``--r
   search, laws), integrate, and the rest (recording, clearance query for the metrics);
 - ticks near an obstacle (at least one candidate searched) and ticks in avoidance;
 - one FCL broad-phase distance query (``World.clearance``) at the visited positions, and the
-  ratio tick / query, so the figures compare across machines.
+  ratio tick / query, so the figures compare across machines;
+- the control step on avoidance ticks with p_n's own margin held
+  (``QuadAvoidanceConfig.hold_pn``, the default) and without it, replaying the same recorded
+  states, and their ratio.
 
 Target: at most 100 us per tick at 100 obstacles (report what you measure).
 
@@ -22,10 +25,11 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from dataclasses import replace
 
 import numpy as np
 
-from navstack.control.quad_laws import StaticGoal
+from navstack.control.quad_laws import QuadAvoidanceConfig, StaticGoal
 from navstack.control.quad_sensing import QuadObstacleSensor
 from navstack.quad_scenario import QuadRunSpec, build_quad_controller
 from navstack.robots.quad_translational import InputDisturbance, TranslationalModel
@@ -123,6 +127,24 @@ def measure(n: int, repeats: int) -> None:
         t_sense += t1 - t0
         t_ctl += t2 - t1
         t_int += t3 - t2
+    held = {}
+    for hold in (True, False):
+        r2 = replace(run, avoidance=QuadAvoidanceConfig(hold_pn=hold))
+        c2 = build_quad_controller(spec, r2)
+        spent, count = math.inf, 0
+        for _ in range(repeats):
+            m2, total, count = c2.initial_memory(), 0.0, 0
+            for k in range(res.ticks):
+                p, v = res.position[k], res.velocity[k]
+                centre, reach = c2.sensing_ball(p, v, k * run.dt, goal, run.dt, m2)
+                cands = sensor.sense(centre, reach)
+                t0 = time.perf_counter()
+                _, m2, info = c2.step(p, v, k * run.dt, goal, cands, run.dt, m2)
+                if info.zeta == 1:
+                    total += time.perf_counter() - t0
+                    count += 1
+            spent = min(spent, total / max(count, 1))
+        held[hold] = (spent, count)
     q_best = math.inf
     pts = [tuple(float(x) for x in row) for row in res.position]
     for _ in range(repeats):
@@ -143,6 +165,11 @@ def measure(n: int, repeats: int) -> None:
         f"sense {t_sense / ticks * 1e6:.1f}, control {t_ctl / ticks * 1e6:.1f}, "
         f"integrate {t_int / ticks * 1e6:.1f}, record and checks {rest * 1e6:.1f}; "
         f"one FCL distance query {q_best * 1e6:.1f} us (tick / query {best / q_best:.1f})"
+    )
+    (on, n_on), (off, n_off) = held[True], held[False]
+    print(
+        f"    control on avoidance ticks: {on * 1e6:.1f} us with the p_n hold ({n_on} ticks),"
+        f" {off * 1e6:.1f} us without ({n_off} ticks): ratio {on / off:.2f}"
     )
 
 

@@ -12,7 +12,10 @@ Size: the CI run is deterministic (``derandomize=True``) and small. A larger cam
         -p no:cacheprovider --hypothesis-seed=1
 
 sets the number of examples; with the variable set the run is randomised, so several
-processes with different ``--hypothesis-seed`` values split a campaign between them.
+processes with different ``--hypothesis-seed`` values split a campaign between them
+(``NAVSTACK_HYPOTHESIS_RECORD=FILE`` appends one JSON line per example to FILE, for counting).
+Disturbance realisations: uniform, ±bound per tick, a held vector, and ``toward`` (every
+component at its bound, pushing toward the nearest surface, chosen from the pose each tick).
 
 Every counterexample found is kept under ``tests/regressions/`` (a map file plus its run
 settings in ``runs.yaml``) and replayed by :func:`test_regressions`.
@@ -20,8 +23,10 @@ settings in ``runs.yaml``) and replayed by :func:`test_regressions`.
 
 from __future__ import annotations
 
+import json
 import math
 import os
+import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -52,6 +57,8 @@ TOLERANCE = 1e-3
 
 _ENV = os.environ.get("NAVSTACK_HYPOTHESIS_EXAMPLES")
 EXAMPLES = int(_ENV) if _ENV else 60
+_RECORD = os.environ.get("NAVSTACK_HYPOTHESIS_RECORD")
+"""A file to append one JSON line per example to (law, mode, margin, seconds): campaigns."""
 DURATION = 12.0
 """Simulated time per example, s (long enough to meet the obstacles on the way)."""
 
@@ -64,7 +71,8 @@ class Realisation(Disturbance):
 
     ``mode``: ``"uniform"`` (independent uniform draws, as the simulation does by default),
     ``"extreme"`` (every component at ±bound, signs drawn), ``"constant"`` (one vector
-    ``direction`` (each in [-1, 1]) times the bounds, held for the whole run).
+    ``direction`` (each in [-1, 1]) times the bounds, held for the whole run). The fourth
+    mode, ``"toward"``, depends on the pose and is applied by :class:`_AdversarialUnicycle`.
     """
 
     mode: str = "uniform"
@@ -97,6 +105,38 @@ class Case:
         return Disturbance(forward=base.forward, lateral=lateral, angular=base.angular)
 
 
+class _AdversarialUnicycle(Unicycle):
+    """The unicycle with δ chosen from the pose each tick (mode ``toward``): every component
+    at its bound, pushing toward the nearest obstacle surface (forward speed and lateral slip
+    along the direction to it, the turn rate turning toward it)."""
+
+    def __init__(self, config: Any, world: World, bounds: tuple[float, float, float]) -> None:
+        super().__init__(config)
+        self.world = world
+        self.bounds = bounds
+
+    def step(
+        self,
+        state: UnicycleState,
+        command: Any,
+        dt: float,
+        disturbance: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    ) -> UnicycleState:
+        c = self.world.clearance((state.x, state.y))
+        if c is None:
+            return super().step(state, command, dt, (0.0, 0.0, 0.0))
+        dx, dy = c.point[0] - state.x, c.point[1] - state.y
+        ch, sh = math.cos(state.theta), math.sin(state.theta)
+        fwd, lat = ch * dx + sh * dy, -sh * dx + ch * dy  # body frame
+        f, lt, a = self.bounds
+        d = (
+            math.copysign(f, fwd),
+            math.copysign(lt, lat),
+            math.copysign(a, math.atan2(lat, fwd)),
+        )
+        return super().step(state, command, dt, d)
+
+
 def simulate_case(case: Case) -> float:
     """Run ``case``; returns ``min clearance - r`` over the run, m."""
     spec, run = case.spec, case.run
@@ -108,9 +148,15 @@ def simulate_case(case: Case) -> float:
         mode=case.mode,
         direction=case.direction,
     )
+    world = World.from_map(spec, include_unplanned=True)
+    robot = (
+        _AdversarialUnicycle(run.robot, world, base.bounds)
+        if case.mode == "toward"
+        else Unicycle(run.robot)
+    )
     sim = Simulation(
-        world=World.from_map(spec, include_unplanned=True),
-        robot=Unicycle(run.robot),
+        world=world,
+        robot=robot,
         controller=build_controller(spec, run),
         sensor=RangeSensor(RangeSensorConfig(range=run.sensor_range, noise_bound=run.sensor_noise)),
         start=UnicycleState(spec.start[0], spec.start[1], spec.start_heading),
@@ -209,7 +255,7 @@ def cases(draw: st.DrawFn) -> Case:
         sim=SimConfig(dt=dt, duration=DURATION),
         robot=replace(RunSpec().robot, v_limit=v_limit),
     )
-    mode = draw(st.sampled_from(["uniform", "extreme", "constant"]))
+    mode = draw(st.sampled_from(["uniform", "extreme", "constant", "toward"]))
     direction = (draw(_fin(-1.0, 1.0)), draw(_fin(-1.0, 1.0)), draw(_fin(-1.0, 1.0)))
     # the sensor-noise law's δ_2 (thesis Fig 3.1) as a real slip, within the stated bound
     slip = min(bound, ASSUME.max_lateral_slip) if law == "sensor_noise" else 0.0
@@ -232,7 +278,19 @@ def cases(draw: st.DrawFn) -> Case:
 )
 @given(cases())
 def test_avoidance_region_never_entered(case: Case) -> None:
+    t0 = time.perf_counter()
     margin = simulate_case(case)
+    if _RECORD:
+        line = {
+            "law": case.run.law,
+            "mode": case.mode,
+            "dt": case.run.sim.dt,
+            "obstacles": len(case.spec.obstacles),
+            "margin": margin,
+            "seconds": time.perf_counter() - t0,
+        }
+        with open(_RECORD, "a") as f:
+            f.write(json.dumps(line) + "\n")
     assert margin >= -TOLERANCE, f"entered the avoidance region by {-margin:.4g} m"
 
 
