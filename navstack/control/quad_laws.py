@@ -17,11 +17,11 @@ k's worst point p_k has a braking margin ``g_k`` (the quantity (5.2) tests, ``g_
 along the motion, at the fixed surface point, ``ġ_k = c_k + G_k · (u - δ)`` is affine in the
 command (:func:`margin_rate`; at the minimising point the envelope theorem makes this the rate
 of the minimum over the surface too). A command with ``ġ_k >= 0`` keeps g_k from falling; the
-multi-obstacle law asks, for every other obstacle k near its threshold, the barrier condition
-``min_δ ġ_k(u) >= -κ g_k`` (a margin may shrink at most exponentially, and must grow when
-negative), and for p_n no worse than (5.9) gives: the command is the closest one to U_n,max in
-the box of limits that meets them all (a small QP). When U_n,max meets them it is the answer
-unchanged, so with one obstacle (or obstacles far from their thresholds) the law *is* (5.9).
+multi-obstacle law asks, for p_n and every other obstacle k near its threshold, the barrier
+condition ``min_δ ġ_k(u) >= -κ g_k`` (a margin may shrink at most exponentially, and must grow
+when negative; for p_n see below): the command is the closest one to U_n,max in the box of
+limits that meets them all (a small QP). When U_n,max meets them it is the answer unchanged,
+so wherever (5.9) keeps every margin from falling too fast the law *is* (5.9).
 When no command meets them all (two surfaces closing in from opposite sides), it maximises the
 smallest slack ``min_k (min_δ ġ_k(u) + κ g_k)`` instead.
 
