@@ -1,6 +1,7 @@
 """The multi-obstacle avoidance command (quad_laws.shared_avoidance_command): the margin rate
-against the model, (5.9) unchanged with one obstacle, the barrier conditions met when they can
-be, and the wall-and-sphere squeeze of the quad-field study."""
+against the model, (5.9) unchanged with one obstacle without the p_n hold, the hold where (5.9)
+loses margin, the barrier conditions met when they can be, and the wall-and-sphere squeeze of
+the quad-field study."""
 
 from __future__ import annotations
 
@@ -46,8 +47,9 @@ def test_margin_rate_predicts_the_margin_one_short_step_ahead() -> None:
         np.testing.assert_allclose(((g1 - g0) / h)[ok], (c + grad @ a)[ok], rtol=1e-2, atol=1e-3)
 
 
-def test_one_obstacle_gives_the_thesis_command_unchanged() -> None:
-    """Only p_n: the answer is U_n,max (5.9) itself, bit for bit."""
+def test_one_obstacle_without_the_hold_gives_the_thesis_command_unchanged() -> None:
+    """Only p_n and ``hold_pn=False`` (or a margin (5.9) keeps from falling too fast): the
+    answer is U_n,max (5.9) itself, bit for bit."""
     rng = np.random.default_rng(1)
     for _ in range(30):
         p = rng.uniform(-1, 1, 3)
@@ -55,9 +57,49 @@ def test_one_obstacle_gives_the_thesis_command_unchanged() -> None:
         p_n = p + rng.normal(size=3) * 0.5
         u_n = max_accel_along(p - p_n, U_MAX)
         g, _ = braking_margin(p, v, p_n[None, :], U_MAX, A_MAX)
-        u, how = shared_avoidance_command(p, v, u_n, p_n[None, :], g, U_MAX, ALPHA, A_MAX, rate=2.0)
+        u, how = shared_avoidance_command(
+            p, v, u_n, p_n[None, :], g, U_MAX, ALPHA, A_MAX, rate=2.0, hold_pn=False
+        )
         assert how == "thesis"
         assert u is u_n
+
+
+def _turning(dist: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """thesis_sim limits: flying at 2.5 m/s at -27.6 deg toward a point p_n at -21 deg,
+    ``dist`` m away (tests/regressions/quad_toward_single_sphere.yaml's braking manoeuvre):
+    the direction to p_n turns as the robot moves, and ||U_n,max|| with it."""
+    p = np.zeros(3)
+    a_v, a_n = np.radians(-27.6), np.radians(-21.0)
+    v = 2.5 * np.array([np.cos(a_v), np.sin(a_v), 0.0])
+    p_n = dist * np.array([np.cos(a_n), np.sin(a_n), 0.0])
+    return p, v, p_n
+
+
+TS_U, TS_ALPHA = np.array([3.0, 3.0, 5.0]), np.array([0.1, 0.1, 0.05])
+TS_A = float(np.linalg.norm(TS_ALPHA))
+
+
+def test_the_hold_keeps_p_ns_margin_where_the_thesis_command_loses_it() -> None:
+    """A small positive margin: (5.9) lets it fall faster than κ g under the worst δ (the box
+    turns ||U_n,max||); the held command meets ġ_n >= -κ g_n, in the box."""
+    p, v, p_n = _turning(1.02)
+    g, _ = braking_margin(p, v, p_n[None, :], TS_U, TS_A)
+    assert 0 < g[0] < 0.01
+    u_n = max_accel_along(p - p_n, TS_U)
+    c, grad = margin_rate(p, v, p_n[None, :], TS_U, TS_A)
+    slack = float(np.abs(grad[0]) @ TS_ALPHA)
+    assert c[0] + grad[0] @ u_n - slack < -2.0 * g[0]  # (5.9): falling too fast
+    u, how = shared_avoidance_command(p, v, u_n, p_n[None, :], g, TS_U, TS_ALPHA, TS_A, 2.0)
+    assert how == "closest"
+    assert c[0] + grad[0] @ u - slack >= -2.0 * g[0] - 1e-9
+    assert np.all(np.abs(u) <= TS_U + 1e-9)
+    # below zero (5.2) has already failed: p_n's row reverts to (5.9)
+    p, v, p_n = _turning(0.98)
+    g, _ = braking_margin(p, v, p_n[None, :], TS_U, TS_A)
+    assert g[0] < 0
+    u_n = max_accel_along(p - p_n, TS_U)
+    u, how = shared_avoidance_command(p, v, u_n, p_n[None, :], g, TS_U, TS_ALPHA, TS_A, 2.0)
+    assert how == "thesis" and u is u_n
 
 
 def _squeeze() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -100,8 +100,9 @@ Measured inside these assumptions: 4,555 random examples (2,961 thesis_sim, 1,59
 ``toward`` disturbance (every component of ``-δ`` at its bound toward the nearest surface),
 1.8 cm deep; shrunk, a sphere and a box that overlap (one wall with a concave crease) at
 dt = 10 ms, 1.3 cm (``tests/regressions/quad_toward_squeeze.yaml``, a strict expected
-failure at first). Each obstacle alone is safe; it is now outside item 6 (it still enters,
-which its regression test checks, so the assumption stays needed). A second campaign inside
+failure at first). Each obstacle alone is safe; it was made outside item 6. (With the fix
+below it no longer enters, +8.6 mm; the rule is kept until a campaign with touching obstacles
+says otherwise.) A second campaign inside
 the assumptions as they now stand, 7,555 examples (4,921 thesis_sim, 2,634 qdrone; 2,325
 with two or more obstacles; the shrinking of its one failure included), found one entry that
 no stated assumption covered: thesis_sim, a single sphere beside the start-goal line, found
@@ -111,6 +112,10 @@ quad_toward_single_sphere.yaml``. Traced: the switch entered avoidance with the 
 +2 cm, and (5.9) then lost it at 4 cm/s, all of it through the change of ``||U_n,max||``
 with the turning direction to p_n. Fixed in the controller (item 9): with p_n's own margin
 held it keeps +4 mm (dt 5 ms: +4.7 mm; 20 ms: +5.0 cm).
+A third campaign with that fix, 12,000 examples (7,575 thesis_sim, 4,425 qdrone; 3,602 with
+two or more obstacles; 1,483 under the ``toward`` push and 1,451 under ``along``; dt 5, 10
+and 20 ms), found no entry: worst min clearance - r = +4.6 mm (``toward``), 28 examples
+within 2 cm of the region and 5,205 within 10 cm.
 Gaps below 2r: 211 ``quad_field_tight`` trials (gaps from 0.10 m) with the multi-obstacle
 command had no entry, too few to relax item 6.
 """

@@ -36,7 +36,12 @@ of margin while braking and enters the region by 1.2 cm
 (``tests/regressions/quad_toward_single_sphere.yaml``). So p_n's row is held to the same
 barrier condition ``min_δ ġ_n >= -κ g_n`` as every other near obstacle, and the QP turns the
 command toward the box's corner (the margin rate's gradient, not U_n,max, is what the corner
-maximises) just enough. ``hold_pn=False`` is the earlier rule: p_n's row no worse than (5.9).
+maximises) just enough. Once p_n's margin is below zero (5.2) has already failed (something
+outside the assumptions: a weaker plant, a late or missed reading), and p_n's row goes back to
+"no worse than (5.9)", braking straight away from p_n: the QP's command, just enough by a model
+that is wrong by then, did worse there (the accel fault at 0.75 u_max on Fig 6.3: 100 % of 42
+trials entered the region against none). ``hold_pn=False`` is the earlier rule: p_n's row no
+worse than (5.9) at any margin.
 """
 
 from __future__ import annotations
@@ -302,7 +307,8 @@ def shared_avoidance_command(
     rate : float
         κ, 1/s.
     hold_pn : bool
-        Row 0 (p_n) held to ``ġ_n >= -κ g_n`` like the others; False: no worse than (5.9).
+        Row 0 (p_n) held to ``ġ_n >= -κ g_n`` like the others while ``g_n >= 0``; False (or
+        ``g_n < 0``): no worse than (5.9).
 
     Returns
     -------
@@ -315,7 +321,7 @@ def shared_avoidance_command(
     c, grad = margin_rate(position, velocity, points, u_max, alpha_max)
     worst_delta = np.abs(grad) @ np.asarray(alpha, dtype=float)  # max over |δ_i| <= α_i
     floor = -rate * np.asarray(margins, dtype=float)
-    if not hold_pn:  # p_n: no worse than (5.9) itself (the earlier rule)
+    if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
         floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
     need = floor - c + worst_delta  # rows: grad_k · u >= need_k
     if np.all(grad @ u_n >= need - 1e-12):
