@@ -325,7 +325,9 @@ def _map_yaml(spec: MapSpec) -> dict[str, Any]:
     }
 
 
-def save_regression(case: Case, name: str, expect: str = "safe", why: str = "") -> None:
+def save_regression(
+    case: Case, name: str, expect: str = "safe", why: str = "", enters: bool = False
+) -> None:
     """Write ``case`` as ``tests/regressions/<name>.yaml`` plus its entry in ``runs.yaml``."""
     REGRESSIONS.mkdir(exist_ok=True)
     (REGRESSIONS / f"{name}.yaml").write_text(
@@ -348,12 +350,13 @@ def save_regression(case: Case, name: str, expect: str = "safe", why: str = "") 
         "direction": list(case.direction),
         "slip": case.slip,
         "expect": expect,
+        "enters": enters,
         "why": why,
     }
     index.write_text(yaml.safe_dump(runs, sort_keys=True))
 
 
-def _load_regressions() -> list[tuple[str, Case, str]]:
+def _load_regressions() -> list[tuple[str, Case, str, bool]]:
     index = REGRESSIONS / "runs.yaml"
     if not index.exists():
         return []
@@ -378,7 +381,7 @@ def _load_regressions() -> list[tuple[str, Case, str]]:
             direction=direction,  # type: ignore[arg-type]
             slip=s["slip"],
         )
-        out.append((name, case, s["expect"]))
+        out.append((name, case, s["expect"], bool(s.get("enters", False))))
     return out
 
 
@@ -386,13 +389,16 @@ _REGRESSIONS = _load_regressions()
 
 
 @pytest.mark.parametrize(
-    ("name", "case", "expect"), _REGRESSIONS, ids=[n for n, _, _ in _REGRESSIONS]
+    ("name", "case", "expect", "enters"), _REGRESSIONS, ids=[row[0] for row in _REGRESSIONS]
 )
-def test_regressions(name: str, case: Case, expect: str) -> None:
-    """Each saved counterexample: either safe now (fixed), or outside the assumptions."""
+def test_regressions(name: str, case: Case, expect: str, enters: bool) -> None:
+    """Each saved counterexample: either safe now (fixed), or outside the assumptions (and,
+    where ``enters`` is set, still entering the region: the assumption is needed)."""
     violations = check_unicycle(case.spec, case.run, ASSUME, case.disturbance())
     if expect == "outside_assumptions":
         assert violations, f"{name} should violate a stated assumption"
+        if enters:
+            assert simulate_case(case) < -TOLERANCE
     else:
         assert not violations, violations
         assert simulate_case(case) >= -TOLERANCE

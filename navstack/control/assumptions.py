@@ -11,16 +11,22 @@ property tests (``tests/test_safety_properties.py``) draw their maps and runs in
 1. **Disturbance within α** (thesis (2.15), ``|δ_i| <= α``): ``run.disturbance_bound <= α`` of
    the law. The guard's bounds are built from the same number (:func:`~navstack.scenario.
    build_controller`), so the guard assumes exactly what the simulation draws.
-   **Lateral slip at most the thesis's bound** (thesis section 2.1 assumes none, the
-   non-holonomic constraint ``ν_l = 0``; its sensor-noise runs of Fig 3.1 draw
-   ``|δ_2| <= 0.03``): the physical lateral disturbance δ̄_2 must not exceed
-   ``max_lateral_slip`` (0.03 m/s). This one is measured, not proven. The guard limits only
-   the forward speed ν; abeam of an obstacle ν has no component along the normal, so a
-   sideways slip can only be countered by turning first, and the robot drifts in meanwhile.
-   With δ̄_2 = min(bound, 0.03) (the guard told ``bound``), 3,000 random examples found no
-   entry; with δ̄_2 up to 0.3 m/s, 5,000 found 6, all under a constant push and all with
-   δ̄_2 >= 0.105 m/s (``tests/regressions/lateral_slip.yaml``: a constant 0.25 m/s slip
-   entered by 66 mm).
+   **No lateral slip** (thesis section 2.1, the non-holonomic constraint ``ν_l = 0``; its
+   sensor-noise runs of Fig 3.1 draw ``|δ_2| <= 0.03``, which this package realises as a real
+   sideways velocity): the physical lateral disturbance δ̄_2 must not exceed
+   ``max_lateral_slip``, 0 by default. The guard limits only the forward speed ν; abeam of an
+   obstacle ν has no component along the normal, so a sideways slip can only be countered by
+   turning first, and the robot drifts in meanwhile. Measured: with δ̄_2 = min(bound, 0.03)
+   (the guard told ``bound``), 3,000 random examples (slip drawn per tick, ±bound per tick,
+   or held in the body frame) found no entry, and 2,000 with δ̄_2 <= 0.06 none; with δ̄_2
+   up to 0.3 m/s, 5,000 found 6, all under a constant push with δ̄_2 >= 0.105 m/s
+   (``tests/regressions/lateral_slip.yaml``: 0.25 m/s entered by 66 mm). But a slip of
+   0.03 m/s that keeps pushing toward the nearest surface (the adversarial ``toward``
+   realisation, or a robot on a slope beside a wall) entered by 2.3 cm: the guard stopped the
+   robot beside the wall in tracking mode and it slid in
+   (``tests/regressions/lateral_slip_toward.yaml``). So the worst-case claim assumes no slip;
+   the random-slip results are robustness, not part of it. (The default was 0.03 m/s before
+   this counterexample; reports made earlier count the sensor-noise law's trials within.)
 2. **Sensor noise within the guard's bound, and small against r** (section 2.2 assumes exact
    closest points; the guard allows an error η): ``sensor_noise <= noise_fraction * r``.
 3. **Sensor range covers one tick of motion and the hysteresis band** ("stopping distance"):
@@ -172,8 +178,8 @@ class UnicycleAssumptions:
     start_margin : float
         Clearance beyond r the start needs, m.
     max_lateral_slip : float
-        Largest physical lateral disturbance δ̄_2, m/s (the thesis's 0.03; measured, see
-        item 1 of the module docstring).
+        Largest physical lateral disturbance δ̄_2, m/s (0: the proof's no-slip constraint; a
+        slip toward a surface enters, item 1 of the module docstring).
     """
 
     alpha: float | None = None
@@ -181,7 +187,7 @@ class UnicycleAssumptions:
     max_dt: float = 0.05
     spacing_factor: float = 2.0
     start_margin: float = 0.02
-    max_lateral_slip: float = 0.03
+    max_lateral_slip: float = 0.0
 
     def __post_init__(self) -> None:
         for n in ("noise_fraction", "max_dt", "spacing_factor", "start_margin", "max_lateral_slip"):

@@ -39,6 +39,7 @@ from typing import Any
 
 import numpy as np
 
+from navstack.control.assumptions import UnicycleAssumptions
 from navstack.control.laws import LAWS
 from navstack.errors import NavstackError
 from navstack.experiments import params as P
@@ -48,7 +49,7 @@ from navstack.experiments.seeding import TrialSeeds
 from navstack.mission import run_mission
 from navstack.planning import PlannerConfig, load_preset
 from navstack.registry import Registry, unknown_name_message
-from navstack.scenario import LAYERS, RunSpec
+from navstack.scenario import LAYERS, RunSpec, thesis_disturbance
 from navstack.sequencing import SequencerConfig
 from navstack.sim.faults import faults_from_mapping
 from navstack.sim.simulate import SimConfig
@@ -435,6 +436,9 @@ def _run_unicycle(
 def _unicycle_assumptions(realised: Mapping[str, Any]) -> str:
     d = float(realised["disturbance_bound"])
     out = [f"disturbance bound {d:g} > α = {ALPHA:g}"] if d > ALPHA + 1e-12 else []
+    slip = thesis_disturbance(str(realised["law"]), d).lateral
+    if slip > UnicycleAssumptions().max_lateral_slip:  # the sensor-noise law's δ_2 (item 1)
+        out.append(f"lateral slip {slip:g} m/s (the claim assumes none)")
     out += faults_from_mapping(realised.get("faults", {})).reasons(float(realised["dt"]))
     out += moving_reason(realised)
     return "; ".join(out)
