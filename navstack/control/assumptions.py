@@ -118,10 +118,10 @@ quad_toward_single_sphere.yaml``. Traced: the switch entered avoidance with the 
 +2 cm, and (5.9) then lost it at 4 cm/s, all of it through the change of ``||U_n,max||``
 with the turning direction to p_n. Fixed in the controller (item 9): with p_n's own margin
 held it keeps +4 mm (dt 5 ms: +4.7 mm; 20 ms: +5.0 cm).
-A third campaign with that fix, 12,000 examples (7,575 thesis_sim, 4,425 qdrone; 3,602 with
-two or more obstacles; 1,483 under the ``toward`` push and 1,451 under ``along``; dt 5, 10
-and 20 ms), found no entry: worst min clearance - r = +4.6 mm (``toward``), 28 examples
-within 2 cm of the region and 5,205 within 10 cm.
+A third campaign with that fix (the final law), 12,000 examples (7,575 thesis_sim, 4,425
+qdrone; 3,602 with two or more obstacles; 1,483 under the ``toward`` push and 1,451 under
+``along``; dt 5, 10 and 20 ms), found no entry: worst min clearance - r = +4.6 mm
+(``toward``), 28 examples within 2 cm of the region and 5,205 within 10 cm.
 Gaps below 2r: 211 ``quad_field_tight`` trials (gaps from 0.10 m) with the multi-obstacle
 command had no entry, too few to relax item 6.
 """

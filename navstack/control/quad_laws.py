@@ -315,10 +315,17 @@ def shared_avoidance_command(
     u : ndarray, shape (3,)
         Command within ``±u_max``, m/s²: ``u_n`` itself when it meets every condition.
     how : {"thesis", "closest", "maxmin"}
-        ``u_n`` unchanged (it meets every condition); the closest command that meets them;
-        or, none meeting them all, the max-min of their slacks.
+        ``u_n`` unchanged (it meets every condition, or a margin is not finite: the box does
+        not beat α along some direction, outside assumption 2); the closest command that meets
+        them; or, none meeting them all, the max-min of their slacks.
     """
-    c, grad = margin_rate(position, velocity, points, u_max, alpha_max)
+    margins = np.asarray(margins, dtype=float)
+    if not np.all(np.isfinite(margins)):  # ||U_k,max|| <= α somewhere: no finite margin (5.2)
+        return u_n, "thesis"
+    with np.errstate(invalid="ignore"):
+        c, grad = margin_rate(position, velocity, points, u_max, alpha_max)
+    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(grad))):
+        return u_n, "thesis"  # a difference step crossed into such a direction: (5.9)
     worst_delta = np.abs(grad) @ np.asarray(alpha, dtype=float)  # max over |δ_i| <= α_i
     floor = -rate * np.asarray(margins, dtype=float)
     if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself

@@ -436,7 +436,7 @@ def _run_unicycle(
 def _unicycle_assumptions(realised: Mapping[str, Any]) -> str:
     d = float(realised["disturbance_bound"])
     out = [f"disturbance bound {d:g} > α = {ALPHA:g}"] if d > ALPHA + 1e-12 else []
-    slip = thesis_disturbance(str(realised["law"]), d).lateral
+    slip = thesis_disturbance(str(realised.get("law", "")), d).lateral
     if slip > UnicycleAssumptions().max_lateral_slip:  # the sensor-noise law's δ_2 (item 1)
         out.append(f"lateral slip {slip:g} m/s (the claim assumes none)")
     out += faults_from_mapping(realised.get("faults", {})).reasons(float(realised["dt"]))
