@@ -41,8 +41,7 @@ def test_specs_without_layers_keep_their_hashes() -> None:
     """The hashes in the committed reports (reports/*/report.md) of specs written before the
     layer axis existed. Quad specs change hash with the avoidance command's settings, which
     change their results: the multi-obstacle command, then p_n's own hold
-    (``QuadAvoidanceConfig.hold_pn``); ``compare_quad_field``'s committed report predates the
-    hold (hash be5dcaa3637dd0c3), the others were re-run with it."""
+    (``QuadAvoidanceConfig.hold_pn``), with which their reports were re-run."""
     assert load_spec(MC / "bug_trap_1000.yaml").spec_hash == "da26ab4b7d277c9c"
     assert load_spec(MC / "bug_trap_laws.yaml").spec_hash == "82f283b89e48018d"
     assert load_spec(MC / "quad_field_1000.yaml").spec_hash == "7c21c98b8fa13b84"
