@@ -24,7 +24,6 @@ run settings in ``quad_runs.yaml``) and replayed by :func:`test_quad_regressions
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import time
@@ -35,11 +34,17 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
+from campaign_record import RECORD, record
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from numpy.typing import NDArray
 
-from navstack.control.assumptions import QuadAssumptions, check_quad, surface_distance_3d
+from navstack.control.assumptions import (
+    _TOUCH,
+    QuadAssumptions,
+    check_quad,
+    surface_distance_3d,
+)
 from navstack.control.quad_laws import QuadAvoidanceConfig, StaticGoal
 from navstack.control.quad_sensing import QuadObstacleSensor
 from navstack.quad_scenario import QuadRunSpec, build_quad_controller
@@ -62,8 +67,6 @@ ASSUME = QuadAssumptions(allow_touching=os.environ.get("NAVSTACK_QUAD_TOUCHING")
 """The claim's assumptions; ``NAVSTACK_QUAD_TOUCHING=1`` (campaigns only) also draws obstacles
 that touch or overlap, to measure whether item 6's crease rule is still needed."""
 MODES = ("uniform", "constant", "extreme", "toward", "along")
-_RECORD = os.environ.get("NAVSTACK_HYPOTHESIS_RECORD")
-"""A file to append one JSON line per example to (preset, mode, margin, seconds): campaigns."""
 DURATION = {"thesis_sim": 4.0, "qdrone": 6.0}
 """Simulated time per example, s: long enough to meet the obstacles near the start."""
 LENGTH = {"thesis_sim": (3.0, 8.0), "qdrone": (0.8, 2.0)}
@@ -230,7 +233,7 @@ def quad_cases(draw: st.DrawFn) -> QuadCase:
 def test_quad_avoidance_region_never_entered(case: QuadCase) -> None:
     t0 = time.perf_counter()
     margin = simulate_case(case)
-    if _RECORD:
+    if RECORD:
         line = {
             "preset": case.run.preset,
             "mode": case.mode,
@@ -238,17 +241,15 @@ def test_quad_avoidance_region_never_entered(case: QuadCase) -> None:
             "obstacles": len(case.spec.obstacles),
             "touching": _touching_pairs(case.spec),
             "margin": margin,
-            "seconds": time.perf_counter() - t0,
         }
-        with open(_RECORD, "a") as f:
-            f.write(json.dumps(line) + "\n")
+        record(line, t0)
     assert margin >= -TOLERANCE, f"entered the avoidance region by {-margin:.4g} m"
 
 
 def _touching_pairs(spec: MapSpec) -> int:
     """Pairs of obstacles whose surfaces touch or overlap."""
     obs = spec.all_obstacles
-    return sum(surface_distance_3d(a, b) <= 1e-9 for i, a in enumerate(obs) for b in obs[i + 1 :])
+    return sum(surface_distance_3d(a, b) <= _TOUCH for i, a in enumerate(obs) for b in obs[i + 1 :])
 
 
 def _obstacle_yaml(ob: Obstacle) -> dict[str, Any]:

@@ -23,7 +23,6 @@ settings in ``runs.yaml``) and replayed by :func:`test_regressions`.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import time
@@ -34,6 +33,7 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
+from campaign_record import RECORD, record
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from numpy.typing import NDArray
@@ -57,8 +57,6 @@ TOLERANCE = 1e-3
 
 _ENV = os.environ.get("NAVSTACK_HYPOTHESIS_EXAMPLES")
 EXAMPLES = int(_ENV) if _ENV else 60
-_RECORD = os.environ.get("NAVSTACK_HYPOTHESIS_RECORD")
-"""A file to append one JSON line per example to (law, mode, margin, seconds): campaigns."""
 DURATION = 12.0
 """Simulated time per example, s (long enough to meet the obstacles on the way)."""
 
@@ -280,17 +278,15 @@ def cases(draw: st.DrawFn) -> Case:
 def test_avoidance_region_never_entered(case: Case) -> None:
     t0 = time.perf_counter()
     margin = simulate_case(case)
-    if _RECORD:
+    if RECORD:
         line = {
             "law": case.run.law,
             "mode": case.mode,
             "dt": case.run.sim.dt,
             "obstacles": len(case.spec.obstacles),
             "margin": margin,
-            "seconds": time.perf_counter() - t0,
         }
-        with open(_RECORD, "a") as f:
-            f.write(json.dumps(line) + "\n")
+        record(line, t0)
     assert margin >= -TOLERANCE, f"entered the avoidance region by {-margin:.4g} m"
 
 

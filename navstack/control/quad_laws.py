@@ -327,7 +327,7 @@ def shared_avoidance_command(
     if not (np.all(np.isfinite(c)) and np.all(np.isfinite(grad))):
         return u_n, "thesis"  # a difference step crossed into such a direction: (5.9)
     worst_delta = np.abs(grad) @ np.asarray(alpha, dtype=float)  # max over |δ_i| <= α_i
-    floor = -rate * np.asarray(margins, dtype=float)
+    floor = -rate * margins
     if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
         floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
     need = floor - c + worst_delta  # rows: grad_k · u >= need_k

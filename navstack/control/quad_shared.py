@@ -484,14 +484,15 @@ class QuadSharedController:
             w = p_n - p
             e = w / max(float(np.linalg.norm(w)), 1e-12)
             u_norm = float(np.linalg.norm(max_accel_along(e, self.u_max)))
-            v_rel = v - _velocity_of(candidates, worst.obstacle_id)  # (5.2) with v - v_o
+            v_o = _velocity_of(candidates, worst.obstacle_id)
+            v_rel = v - v_o  # (5.2) with v - v_o
             toward = float(v_rel @ e)
             d_n = worst.distance
             denom = max(u_norm - self.alpha_max, 1e-9)
             d_m = float(np.linalg.norm(v_rel)) * toward / (2.0 * denom)
             oid = worst.obstacle_id
         else:
-            p_n, e, d_n, d_m, oid = _NAN3, _NAN3, math.nan, math.nan, ""
+            p_n, e, d_n, d_m, oid, v_o = _NAN3, _NAN3, math.nan, math.nan, "", _ZERO3
         if zeta == 1 and worst is not None:
             normal = worst_normal(candidates, worst)
             u = avoidance_command(p, p_n, normal, self.u_max)
@@ -500,7 +501,7 @@ class QuadSharedController:
             hold = (
                 self.config.avoidance.kind == "shared"
                 and self.config.avoidance.hold_pn
-                and not np.any(_velocity_of(candidates, worst.obstacle_id))
+                and not np.any(v_o)
             )
             if near or hold:  # obstacles near their thresholds (quad_laws)
                 u, _ = shared_avoidance_command(
