@@ -8,8 +8,8 @@ headings, best of ``--repeats``; the sensing itself is not timed. The dynamic wi
 once per interval and checks the held arc on the ticks in between: both costs are shown
 (``dwa`` = a deciding tick, ``dwa (held)`` = a tick in between).
 
-The quad-rotor layers (:data:`navstack.quad_scenario.QUAD_LAYERS`, Q-Drone limits) get the same
-treatment in 3-D: small spheres 0.8-2.9 m round the robot, every one handed to each layer as a
+The quad-rotor layers (:data:`navstack.robots.quad.scenario.QUAD_LAYERS`, Q-Drone limits) get the
+same treatment in 3-D: small spheres 0.8-2.9 m round the robot, every one handed to each layer as a
 sensed candidate, ``step`` timed at a set of velocities (0.3 m/s in directions spread over the
 sphere) toward a goal 10 m away.
 
@@ -28,12 +28,12 @@ from typing import Any
 
 import numpy as np
 
-from navstack.control.alternatives.dwa import DWAMemory
-from navstack.control.quad_laws import StaticGoal
-from navstack.control.quad_sensing import Candidate, QuadObstacleSensor
-from navstack.quad_scenario import QUAD_LAYERS, QuadRunSpec
-from navstack.robots import UnicycleState
-from navstack.scenario import LAYERS, RunSpec, build_controller
+from navstack.robots.quad.laws import StaticGoal
+from navstack.robots.quad.scenario import QUAD_LAYERS, QuadRunSpec
+from navstack.robots.quad.sensing import Candidate, QuadObstacleSensor
+from navstack.robots.unicycle.layers.dwa import DWAMemory
+from navstack.robots.unicycle.model import UnicycleState
+from navstack.robots.unicycle.scenario import LAYERS, RunSpec, build_controller
 from navstack.sensors import Detection, RangeSensor
 from navstack.world import Circle, MapSpec, Sphere, World
 

@@ -34,7 +34,7 @@ from typing import Any
 import yaml
 
 from navstack.experiments.backends import Backend, DaskBackend, ProcessPoolBackend
-from navstack.experiments.runner import run_spec
+from navstack.experiments.runner import run_spec, worker_ready
 from navstack.experiments.spec import MonteCarloSpec, parse_spec
 from navstack.experiments.store import TIMING_COLUMNS, ResultStore
 
@@ -58,9 +58,9 @@ def _rows(db: Path) -> tuple[list[dict[str, Any]], float]:
 
 def _make(name: str) -> Backend:
     if name == "pool-1":
-        return ProcessPoolBackend(1)
+        return ProcessPoolBackend(1, worker_ready)
     if name == "pool-2":
-        return ProcessPoolBackend(2)
+        return ProcessPoolBackend(2, worker_ready)
     return DaskBackend("local", 2)
 
 

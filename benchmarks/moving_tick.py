@@ -21,8 +21,8 @@ import dataclasses
 import time
 from pathlib import Path
 
-from navstack.mission import run_mission, run_quad_mission
-from navstack.quad_scenario import QuadRunSpec
+from navstack.mission import run_mission
+from navstack.robots.quad.scenario import QuadRunSpec
 from navstack.world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
@@ -35,7 +35,7 @@ def _per_tick(spec: MapSpec, repeats: int) -> tuple[float, int, str]:
     best, ticks, status = float("inf"), 0, ""
     for _ in range(repeats):
         t0 = time.perf_counter()
-        mission = run_mission(spec) if spec.dim == 2 else run_quad_mission(spec, QuadRunSpec())
+        mission = run_mission(spec) if spec.dim == 2 else run_mission(spec, QuadRunSpec())
         wall = time.perf_counter() - t0
         sim = mission.sim
         assert sim is not None

@@ -29,11 +29,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from navstack.control.quad_laws import QuadAvoidanceConfig, StaticGoal
-from navstack.control.quad_sensing import QuadObstacleSensor
-from navstack.quad_scenario import QuadRunSpec, build_quad_controller
-from navstack.robots.quad_translational import InputDisturbance, TranslationalModel
-from navstack.sim.quad_loop import QuadSimConfig, TranslationalPlant, simulate_quad
+from navstack.robots.quad.laws import QuadAvoidanceConfig, StaticGoal
+from navstack.robots.quad.loop import QuadSimConfig, TranslationalPlant, simulate_quad
+from navstack.robots.quad.scenario import QuadRunSpec, build_quad_controller
+from navstack.robots.quad.sensing import QuadObstacleSensor
+from navstack.robots.quad.translational import InputDisturbance, TranslationalModel
 from navstack.world.fcl_world import World
 from navstack.world.shapes import Box, Obstacle, Sphere
 from navstack.world.spec import MapSpec
@@ -95,7 +95,7 @@ def measure(n: int, repeats: int) -> None:
         res = simulate_quad(
             sensor=QuadObstacleSensor(world, spec.robot_radius),
             controller=build_quad_controller(spec, run),
-            reference=StaticGoal(GOAL),
+            goal=GOAL,
             start=np.asarray(START),
             plant=TranslationalPlant(model),
             disturbance=InputDisturbance(alpha=run.model.alpha),

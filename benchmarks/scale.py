@@ -41,12 +41,12 @@ from numpy.typing import NDArray
 
 from navstack.mission import plan_map, run_mission
 from navstack.planning import PlannerConfig, PlanStatus
-from navstack.robots import Unicycle, UnicycleState
-from navstack.scenario import RunSpec, build_controller, thesis_disturbance
+from navstack.robots.unicycle.loop import unicycle_simulation
+from navstack.robots.unicycle.model import Unicycle, UnicycleState
+from navstack.robots.unicycle.scenario import RunSpec, build_controller, thesis_disturbance
 from navstack.sensors import RangeSensor, RangeSensorConfig
 from navstack.sequencing import WaypointSequencer
-from navstack.sim import SimConfig
-from navstack.sim.simulate import Simulation
+from navstack.sim.loop import SimConfig
 from navstack.world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
@@ -117,7 +117,7 @@ def _max_rss_mb() -> float:
 
 def _tick_cost(spec: MapSpec, run: RunSpec, path: NDArray[np.float64]) -> tuple[int, float]:
     """Ticks and CPU seconds of the closed loop alone along ``path`` (the world prebuilt)."""
-    sim = Simulation(
+    sim = unicycle_simulation(
         world=World.from_map(spec, include_unplanned=True),
         robot=Unicycle(run.robot),
         controller=build_controller(spec, run),

@@ -21,8 +21,13 @@ from pathlib import Path
 
 import numpy as np
 
-from navstack.robots import Unicycle, UnicycleState
-from navstack.scenario import RunSpec, build_controller, run_unicycle, thesis_disturbance
+from navstack.robots.unicycle.model import Unicycle, UnicycleState
+from navstack.robots.unicycle.scenario import (
+    RunSpec,
+    build_controller,
+    run_unicycle,
+    thesis_disturbance,
+)
 from navstack.sensors import RangeSensor
 from navstack.world import World
 from navstack.world.mapfile import load_map

@@ -28,10 +28,9 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from navstack.control.laws import LAWS
 from navstack.errors import ConfigError, NavstackError, UnknownNameError
 from navstack.experiments import command as mc_command
-from navstack.mission import MissionResult, plan_map, run_mission, run_quad_mission
+from navstack.mission import MissionResult, plan_map, run_mission
 from navstack.planning import (
     PlannerConfig,
     PlanResult,
@@ -42,20 +41,29 @@ from navstack.planning import (
 )
 from navstack.planning.ompl_planner import ProgressCallback
 from navstack.planning.presets import preset_description
-from navstack.quad_scenario import QUAD_SCENARIOS, QuadRunSpec, summary_line
 from navstack.registry import unknown_name_message
 from navstack.reproduce import command as experiment_command
-from navstack.scenario import LAYERS, RunSpec, run_unicycle
+from navstack.robots.base import RobotKind
+from navstack.robots.registry import ROBOTS, get_robot, robot_for_map
 from navstack.sequencing import SequencerConfig
 from navstack.sim.faults import FaultConfig, faults_from_mapping, parse_fault_option
-from navstack.sim.quad_result import QuadResult
-from navstack.sim.result import ExitStatus, SimResult
-from navstack.sim.simulate import SimConfig
+from navstack.sim.loop import RunResult
+from navstack.sim.status import ExitStatus
 from navstack.teleop import command as teleop_command
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
 
 EXIT_BAD_INPUT = 2
+
+
+def _all_names(what: str) -> list[str]:
+    """Every robot's layer or law names, sorted, without repeats."""
+    names: set[str] = set()
+    for n in ROBOTS.names():
+        kind = get_robot(n)
+        names.update(kind.layer_names() if what == "layer" else kind.law_names())
+    return sorted(names)
+
 
 _RUN_EPILOG = """\
 examples:
@@ -110,9 +118,10 @@ def _laws(text: str) -> list[str]:
     names = [n.strip() for n in text.split(",") if n.strip()]
     if not names:
         raise argparse.ArgumentTypeError("expected one or more law names")
+    known = _all_names("law")
     for n in names:
-        if n not in LAWS:
-            raise argparse.ArgumentTypeError(unknown_name_message("law", n, LAWS.names()))
+        if n not in known:
+            raise argparse.ArgumentTypeError(unknown_name_message("law", n, known))
     return names
 
 
@@ -161,16 +170,19 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--law",
         type=_laws,
-        default=["saturation"],
-        help=f"control law, or several separated by commas ({', '.join(LAWS.names())}); "
-        "default: saturation (2.25)",
+        default=None,
+        help="control law, or several separated by commas (unicycle: "
+        f"{', '.join(get_robot('unicycle').law_names())}; quad-rotor: "
+        f"{', '.join(get_robot('quad').law_names())}); default: saturation (2.25) for the "
+        "unicycle, chapter5 for the quad-rotor",
     )
     run.add_argument(
         "--robot",
-        choices=("unicycle", "quad"),
+        choices=ROBOTS.names(),
         default=None,
-        help="the robot: the unicycle (2-D maps) or the quad-rotor (3-D maps); default: by the "
-        "map's dimension",
+        help="the robot: "
+        + "; ".join(f"{n}: {get_robot(n).description}" for n in ROBOTS.names())
+        + " (default: the one for the map's dimension)",
     )
     run.add_argument(
         "--plant",
@@ -189,7 +201,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.add_argument(
         "--layer",
-        choices=LAYERS.names(),
+        choices=_all_names("layer"),
         default="shared",
         help="avoidance layer: the thesis's switching shared controller (default), an "
         "artificial potential field (apf), the dynamic window (dwa, unicycle only) or a CBF-QP "
@@ -327,16 +339,6 @@ def _describe_map(spec: MapSpec) -> str:
     return "\n".join(lines)
 
 
-def _summary(label: str, res: SimResult) -> str:
-    m = res.metrics()
-    ttg = f"t = {m.time_to_goal:.2f} s" if m.reached_goal else f"not reached ({m.duration:.1f} s)"
-    return (
-        f"{label:>13}: {m.status:<19} goal {ttg}; path {m.path_length:.2f} m; "
-        f"min clearance - r = {m.min_clearance_minus_r:+.4f} m; {m.switches} switch(es); "
-        f"unsafe {100 * m.fraction_unsafe:.1f}% of the time"
-    )
-
-
 def _worst(statuses: Sequence[ExitStatus]) -> int:
     """The exit code of several runs: 0 only if every run succeeded, else the worst code."""
     return max((st.exit_code for st in statuses), default=0)
@@ -345,22 +347,6 @@ def _worst(statuses: Sequence[ExitStatus]) -> int:
 def _faults(args: argparse.Namespace) -> FaultConfig:
     """The ``--fault NAME=VALUE`` options as a :class:`FaultConfig` (ConfigError if bad)."""
     return faults_from_mapping(dict(parse_fault_option(text) for text in args.fault))
-
-
-def _run_spec(args: argparse.Namespace, law: str) -> RunSpec:
-    return RunSpec(
-        faults=_faults(args),
-        layer=args.layer,
-        law=law,
-        seed=args.seed,
-        disturbance_bound=args.disturbance,
-        sensor_range=args.sensor_range,
-        sensor_noise=args.sensor_noise,
-        feedforward=args.feedforward,
-        guard=not args.no_guard,
-        closing_horizon=args.closing_horizon,
-        sim=SimConfig(dt=args.dt, duration=args.duration or 120.0),
-    )
 
 
 def _settings(args: argparse.Namespace) -> dict[str, object]:
@@ -402,17 +388,6 @@ def _plan_summary(res: PlanResult) -> str:
     )
 
 
-def _mission_summary(label: str, mission: MissionResult) -> str:
-    if mission.sim is None:
-        return f"{label:>13}: {mission.status.value}: nothing executed"
-    m = mission.sim.metrics()
-    ttg = f"t = {m.time_to_goal:.2f} s" if m.reached_goal else f"not reached ({m.duration:.1f} s)"
-    return (
-        f"{label:>13}: {m.status:<19} goal {ttg}; path {m.path_length:.2f} m; "
-        f"min clearance - r = {m.min_clearance_minus_r:+.4f} m; {m.switches} switch(es)"
-    )
-
-
 def _preset(args: argparse.Namespace) -> PlannerConfig:
     config = load_preset(args.planner)
     if args.time_budget is not None:
@@ -422,38 +397,40 @@ def _preset(args: argparse.Namespace) -> PlannerConfig:
 
 def _cmd_run(args: argparse.Namespace) -> int:
     spec = load_map(args.map)
-    robot = args.robot or ("unicycle" if spec.dim == 2 else "quad")
-    if (robot == "unicycle") != (spec.dim == 2):
-        need = "the unicycle needs a 2-D map" if robot == "unicycle" else "the quad needs 3-D"
-        raise ConfigError(f"{spec.source}: a {spec.dim}-D map, but {need}")
-    if robot == "quad":
-        return _run_quad(args, spec)
-    print(
-        f"navstack run: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m, seed {args.seed}"
-    )
-    faults = _faults(args)
-    if faults.active:
-        print(f"  faults: {faults.label} ({_fault_scope(faults)})")
+    kind = robot_for_map(spec.dim, args.robot, spec.source)
+    if args.layer not in kind.layer_names():
+        known = kind.layer_names()
+        raise ConfigError(unknown_name_message(f"{kind.name} avoidance layer", args.layer, known))
+    laws = args.law or kind.law_names()[:1]
+    for law in laws:
+        if law not in kind.law_names():
+            raise ConfigError(unknown_name_message(f"{kind.name} law", law, kind.law_names()))
+    options = {**vars(args), "faults": _faults(args)}
+    runs = {law: kind.run_spec(spec, {**options, "law": law}) for law in laws}
+    first = next(iter(runs.values()))
+    print(kind.header(spec, first))
+    if first.faults.active:
+        print(f"  faults: {first.faults.label} ({_fault_scope(first.faults)})")
     if args.no_plan:
-        return _run_without_plan(args, spec)
+        return _run_without_plan(args, spec, kind, runs)
     planner = _preset(args)
     missions: dict[str, MissionResult] = {}
-    for law in args.law:
+    for law, run in runs.items():
         missions[law] = run_mission(
             spec,
-            _run_spec(args, law),
+            run,
             planner,
+            robot=kind,
             planner_seed=args.planner_seed,
             sequencer=SequencerConfig(acceptance_radius=args.acceptance_radius),
             progress=_progress_printer(planner.time_budget) if not missions else None,
             extend_duration=args.duration is None,
         )
-    first = next(iter(missions.values()))
-    if first.plan is not None:
-        print(_plan_summary(first.plan))
+    plan = next(iter(missions.values())).plan
+    if plan is not None:
+        print(_plan_summary(plan))
     for law, mission in missions.items():
-        label = law if args.layer == "shared" else f"{args.layer}/{law}"
-        print(_mission_summary(label, mission))
+        print(mission.summary(kind.label(runs[law])))
     if args.out is not None:
         from navstack.outputs import write_mission
 
@@ -467,76 +444,24 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return _worst([m.status for m in missions.values()])
 
 
-def _quad_run_spec(args: argparse.Namespace, spec: MapSpec) -> QuadRunSpec:
-    """The thesis scenario's run for a bundled map of that name, else the defaults; then the
-    options given on the command line."""
-    run = QUAD_SCENARIOS.get(spec.name)().run if spec.name in QUAD_SCENARIOS else QuadRunSpec()
-    changes: dict[str, object] = {
-        "seed": args.seed,
-        "dt": args.dt,
-        "faults": _faults(args),
-        "layer": args.layer,
-    }
-    if args.duration is not None:
-        changes["duration"] = args.duration
-    if args.plant is not None:
-        changes["plant"] = args.plant
-    if args.quad_preset is not None:
-        changes["preset"] = args.quad_preset
-    if args.no_plan is False and run.target is not None:
-        raise ConfigError(
-            f"{spec.source}: this scenario follows a moving target; run it with --no-plan"
-        )
-    return replace(run, **changes)  # type: ignore[arg-type]
-
-
 def _fault_scope(faults: FaultConfig) -> str:
     if faults.outside_assumptions:
         return "outside the proof's assumptions"
     return "a held disturbance within its bound: inside the assumptions"
 
 
-def _run_quad(args: argparse.Namespace, spec: MapSpec) -> int:
-    run = _quad_run_spec(args, spec)
-    print(
-        f"navstack run: {spec.name} ({spec.source}), quad-rotor ({run.preset}, {run.plant}), "
-        f"r = {spec.robot_radius:g} m, seed {args.seed}"
-    )
-    if run.faults.active:
-        print(f"  faults: {run.faults.label} ({_fault_scope(run.faults)})")
-    mission = run_quad_mission(
-        spec,
-        run,
-        _preset(args) if not args.no_plan else None,
-        use_planner=not args.no_plan,
-        planner_seed=args.planner_seed,
-        sequencer=SequencerConfig(acceptance_radius=args.acceptance_radius),
-    )
-    if mission.plan is not None:
-        print(_plan_summary(mission.plan))
-    if isinstance(mission.sim, QuadResult):
-        label = "quad" if run.layer == "shared" else f"quad/{run.layer}"
-        print(f"{label:>13}: " + summary_line(run.plant, mission.sim))
-    else:
-        print(f"{'quad':>13}: {mission.status.value}: nothing executed")
-    if args.out is not None:
-        from navstack.outputs import write_mission
-
-        files = write_mission(args.out, spec, mission, _settings(args), figures=not args.no_figures)
-        print(f"wrote {len(files)} files to {args.out}/")
-    return mission.status.exit_code
-
-
-def _run_without_plan(args: argparse.Namespace, spec: MapSpec) -> int:
-    results: dict[str, SimResult] = {}
-    for law in args.law:
-        results[law] = run_unicycle(spec, _run_spec(args, law))
-    for label, res in results.items():
-        print(_summary(label, res))
+def _run_without_plan(
+    args: argparse.Namespace, spec: MapSpec, kind: RobotKind, runs: dict[str, object]
+) -> int:
+    results: dict[str, RunResult] = {law: kind.simulate(spec, run) for law, run in runs.items()}
+    for law, res in results.items():
+        print(res.summary(kind.label(runs[law])))
     if args.out is not None:
         from navstack.outputs import write_run
 
-        files = write_run(args.out, spec, results, _settings(args), figures=not args.no_figures)
+        files = write_run(
+            args.out, spec, results, _settings(args), robot=kind, figures=not args.no_figures
+        )
         print(f"wrote {len(files)} files to {args.out}/")
     return _worst([res.status for res in results.values()])
 

@@ -1,26 +1,24 @@
-"""Plan and execute: OMPL over the static map, then the sequencer feeds the shared controller.
+"""Plan and execute, for every robot: OMPL over the static map, then the waypoint sequencer
+feeds the robot's shared controller in the one closed loop.
 
 The planner's world is built from the map's static obstacles only; the simulated world holds
-the unplanned ones too, and the controller learns of those only through its range sensor.
+the unplanned ones too, and the controller learns of those only through its sensor.
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any
+from dataclasses import dataclass
+from typing import Any
 
 from navstack.planning import PlannerConfig, PlanResult, PlanStatus, plan
 from navstack.planning.ompl_planner import ProgressCallback
-from navstack.scenario import RunSpec, run_unicycle
+from navstack.robots.base import RobotKind
+from navstack.robots.registry import robot_for_map
 from navstack.sequencing import SequencerConfig, WaypointSequencer
-from navstack.sim.quad_result import QuadResult
-from navstack.sim.result import ExitStatus, SimResult
+from navstack.sim.loop import RunResult
+from navstack.sim.status import ExitStatus
 from navstack.world.fcl_world import World
 from navstack.world.spec import MapSpec
-
-if TYPE_CHECKING:
-    from navstack.quad_scenario import QuadRunSpec
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -31,12 +29,15 @@ class MissionResult:
     ----------
     plan : PlanResult or None
         The global plan (``None`` when the controller ran alone, fed the final goal).
-    sim : SimResult or None
+    sim : RunResult or None
         The closed-loop run (``None`` when planning failed and nothing was executed).
+    robot : str
+        The robot's registry name.
     """
 
     plan: PlanResult | None
-    sim: SimResult | QuadResult | None
+    sim: RunResult | None
+    robot: str = "unicycle"
 
     @property
     def status(self) -> ExitStatus:
@@ -52,9 +53,15 @@ class MissionResult:
             out.update(self.sim.metrics().to_dict())
         if self.plan is not None:
             out.update(self.plan.to_dict())
-        if isinstance(self.sim, SimResult) and self.sim.ticks:
+        if self.sim is not None and self.sim.ticks:
             out["waypoints_reached"] = int(max(self.sim.goal_index.max(), 0))
         return out
+
+    def summary(self, label: str) -> str:
+        """The run's summary line (or that nothing was executed)."""
+        if self.sim is None:
+            return f"{label:>13}: {self.status.value}: nothing executed"
+        return self.sim.summary(label)
 
 
 def planner_world(spec: MapSpec) -> World:
@@ -83,28 +90,31 @@ def plan_map(
 
 def run_mission(
     spec: MapSpec,
-    run: RunSpec | None = None,
+    run: Any | None = None,
     planner: PlannerConfig | None = None,
     *,
+    robot: str | RobotKind | None = None,
     use_planner: bool = True,
     planner_seed: int | None = None,
     sequencer: SequencerConfig | None = None,
     progress: ProgressCallback | None = None,
     extend_duration: bool = False,
 ) -> MissionResult:
-    """Plan over the static map, then run the shared controller along the plan.
+    """Plan over the static map, then run the robot's controller along the plan.
 
     Parameters
     ----------
     spec : MapSpec
-        A 2-D map.
-    run : RunSpec, optional
-        Law, seed, disturbance, sensor and time settings of the run.
+        The map (2-D for the unicycle, 3-D for the quad-rotor).
+    run : run spec, optional
+        The robot's run spec (``RunSpec``, ``QuadRunSpec``); the robot's defaults if omitted.
     planner : PlannerConfig, optional
         Planner and parameters (default: RRT, goal bias 0.05).
+    robot : str or RobotKind, optional
+        The robot (default: the one that drives in the map's dimension).
     use_planner : bool
-        ``False`` feeds the final goal straight to the controller (the thesis's controller
-        alone), with no plan.
+        ``False`` feeds the final goal (or the run's moving target) straight to the controller
+        (the thesis's controller alone), with no plan.
     planner_seed : int, optional
         Seed of OMPL's RNG (default: the run's seed).
     sequencer : SequencerConfig, optional
@@ -112,69 +122,24 @@ def run_mission(
     progress : callable, optional
         Called during planning with (elapsed s, best length m or NaN).
     extend_duration : bool
-        Lengthen the run's time limit to :func:`suggested_duration` of the plan when that is
-        longer (a long plan at the unicycle's cruising speed).
+        Let the robot lengthen the run's time limit for a long plan
+        (``RobotKind.suggested_duration``).
 
     Returns
     -------
     MissionResult
         The plan (if any) and the run (``None`` when planning found no exact path).
     """
-    run = run or RunSpec()
+    kind = robot if robot is not None and not isinstance(robot, str) else None
+    kind = kind or robot_for_map(spec.dim, robot if isinstance(robot, str) else None, spec.source)
+    run = run if run is not None else kind.run_spec(spec, {})
     if not use_planner:
-        return MissionResult(plan=None, sim=run_unicycle(spec, run))
+        return MissionResult(plan=None, sim=kind.simulate(spec, run), robot=kind.name)
     seed = run.seed if planner_seed is None else planner_seed
     result = plan_map(spec, planner, seed=seed, progress=progress)
     if result.status is not PlanStatus.EXACT:
-        return MissionResult(plan=result, sim=None)
-    source = WaypointSequencer(result.path, sequencer)
+        return MissionResult(plan=result, sim=None, robot=kind.name)
     if extend_duration:
-        limit = max(run.sim.duration, suggested_duration(result))
-        run = replace(run, sim=replace(run.sim, duration=limit))
-    sim: SimResult = run_unicycle(spec, run, goal=source)
-    return MissionResult(plan=result, sim=sim)
-
-
-def suggested_duration(
-    result: PlanResult | None, *, speed: float = 0.3, floor: float = 120.0
-) -> float:
-    """A time limit for driving a plan: its length at ``speed`` m/s, at least ``floor`` s.
-
-    0.3 m/s is half the cruising speed of the saturation law (2.25) toward a static goal
-    (``k_x + α`` = 0.6 m/s), leaving room for detours round unplanned obstacles.
-    """
-    if result is None or not math.isfinite(result.length):
-        return floor
-    return max(floor, result.length / speed)
-
-
-def run_quad_mission(
-    spec: MapSpec,
-    run: QuadRunSpec | None = None,
-    planner: PlannerConfig | None = None,
-    *,
-    use_planner: bool = True,
-    planner_seed: int | None = None,
-    sequencer: SequencerConfig | None = None,
-    progress: ProgressCallback | None = None,
-) -> MissionResult:
-    """Plan over a 3-D map's static obstacles, then fly the plan with the quad-rotor.
-
-    The same as :func:`run_mission` for the quad-rotor: OMPL plans in 3-D with radius
-    ``r + margin``; a :class:`~navstack.sequencing.quad_reference.WaypointReference` hands the
-    chapter-5 shared controller one waypoint at a time (moving on from the flown position);
-    the unplanned obstacles are sensed at run time only. ``use_planner=False`` flies straight
-    at the map's goal (or the run's moving target).
-    """
-    from navstack.quad_scenario import QuadRunSpec, run_quad
-    from navstack.sequencing.quad_reference import WaypointReference
-
-    run = run or QuadRunSpec()
-    if not use_planner:
-        return MissionResult(plan=None, sim=run_quad(spec, run))
-    seed = run.seed if planner_seed is None else planner_seed
-    result = plan_map(spec, planner, seed=seed, progress=progress)
-    if result.status is not PlanStatus.EXACT:
-        return MissionResult(plan=result, sim=None)
-    reference = WaypointReference(result.path, sequencer)
-    return MissionResult(plan=result, sim=run_quad(spec, run, reference=reference))
+        run = kind.suggested_duration(run, result)
+    source = WaypointSequencer(result.path, sequencer)
+    return MissionResult(plan=result, sim=kind.simulate(spec, run, source), robot=kind.name)

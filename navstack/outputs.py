@@ -1,6 +1,7 @@
-"""Writing a run's results to an output folder (metrics, per-tick CSV, figures).
+"""Writing runs to an output folder (metrics, per-tick CSV, figures), one layout for every robot.
 
-Kept apart from the algorithms: simulate() returns results; this module alone writes files.
+Kept apart from the algorithms: the loop returns results; this module alone writes files, and
+asks the robot kind for its metric columns and its figures.
 """
 
 from __future__ import annotations
@@ -16,22 +17,10 @@ import numpy as np
 
 from navstack.mission import MissionResult
 from navstack.planning.types import PlanResult
-from navstack.sim.quad_result import QuadResult
-from navstack.sim.result import SimResult
+from navstack.robots.base import RobotKind
+from navstack.robots.registry import get_robot, robot_for_map
+from navstack.sim.loop import RunResult
 from navstack.world.spec import MapSpec
-
-METRIC_COLUMNS = (
-    "status",
-    "reached_goal",
-    "time_to_goal",
-    "path_length",
-    "min_clearance",
-    "min_clearance_minus_r",
-    "switches",
-    "fraction_unsafe",
-    "duration",
-    "ticks",
-)
 
 
 def json_ready(value: Any) -> Any:
@@ -42,7 +31,7 @@ def json_ready(value: Any) -> Any:
 
 
 class RecordedRun(Protocol):
-    """What the table writers need of a run (:class:`SimResult`, :class:`QuadResult`)."""
+    """What the table writers need of a run (any :class:`~navstack.sim.loop.RunResult`)."""
 
     @property
     def ticks(self) -> int:
@@ -110,12 +99,14 @@ def write_tables(
 def write_run(
     out: Path,
     spec: MapSpec,
-    results: Mapping[str, SimResult],
+    results: Mapping[str, RunResult],
     settings: Mapping[str, Any],
     *,
+    robot: RobotKind | None = None,
     figures: bool = True,
 ) -> list[Path]:
-    """Write metrics (JSON and CSV), each run's ticks (CSV) and the figures into ``out``.
+    """Write runs without a plan into ``out``: ``metrics.json``, ``metrics.csv`` and each run's
+    ``ticks_<label>.csv``, then the robot's figures.
 
     Parameters
     ----------
@@ -124,10 +115,12 @@ def write_run(
         nothing else in the folder is touched.
     spec : MapSpec
         The map that was run.
-    results : mapping of str to SimResult
-        Runs by label (the law name).
+    results : mapping of str to RunResult
+        Runs by label (the law, the plant, the seed).
     settings : mapping
         What the runs were made with (seed, law, ...), stored beside the metrics.
+    robot : RobotKind, optional
+        The robot that ran (default: the one for the map's dimension).
     figures : bool
         Whether to draw the PNG figures.
 
@@ -136,10 +129,11 @@ def write_run(
     list of Path
         The files written.
     """
+    kind = robot or robot_for_map(spec.dim, None, spec.source)
     out.mkdir(parents=True, exist_ok=True)
-    written = write_tables(out, spec, results, settings, METRIC_COLUMNS)
+    written = write_tables(out, spec, results, settings, kind.metric_columns)
     if figures:
-        written += _write_figures(out, spec, results)
+        written += _save(out, kind.run_figures(spec, results))
     return written
 
 
@@ -205,10 +199,9 @@ def write_plan(
     out.mkdir(parents=True, exist_ok=True)
     written = [_write_json(out / "plan.json", spec, settings, "plan", plan.to_dict())]
     written.append(_write_path(out / "plan_path.csv", plan))
-    if figures and spec.dim == 2:
-        from navstack import viz
-
-        written += _save(out, {"plan.png": viz.plan_figure(spec, plan)})
+    if figures:
+        kind = robot_for_map(spec.dim, None, spec.source)
+        written += _save(out, kind.plan_figures(spec, plan))
     return written
 
 
@@ -230,12 +223,14 @@ def write_mission(
     *,
     figures: bool = True,
 ) -> list[Path]:
-    """Write a plan-and-execute run into ``out``.
+    """Write a plan-and-execute run into ``out``, the same layout for every robot.
 
     Files: ``metrics.json`` (the run's and the plan's metrics, the settings), ``ticks.csv``
-    (every tick, with the waypoint index), ``plan_path.csv``, and the figures ``path.png``
-    (thesis Fig 3.5: tree, plan, driven path), ``components.png`` (Fig 3.6), ``velocities.png``,
-    ``lyapunov.png``, ``clearance.png``. Files of other names in ``out`` are left alone.
+    (every tick, with the waypoint index), ``plan_path.csv``, and the robot's figures (the
+    unicycle: ``path.png`` with tree, plan and driven path as thesis Fig 3.5,
+    ``components.png`` as Fig 3.6, ``velocities.png``, ``lyapunov.png``, ``clearance.png``;
+    the quad-rotor: ``path.png``, ``position.png``, ``motion.png``, ``lyapunov.png``). Files
+    of other names in ``out`` are left alone.
 
     Parameters
     ----------
@@ -255,46 +250,15 @@ def write_mission(
     list of Path
         The files written.
     """
+    kind = get_robot(mission.robot)
     out.mkdir(parents=True, exist_ok=True)
     metrics = mission.metrics()
     written = [_write_json(out / "metrics.json", spec, settings, "metrics", metrics)]
     sim, plan = mission.sim, mission.plan
     if plan is not None:
         written.append(_write_path(out / "plan_path.csv", plan))
-    if isinstance(sim, QuadResult):  # the quad-rotor's own files (ticks, 3-D figures)
-        from navstack.quad_outputs import write_quad_run
-
-        quad_files = write_quad_run(out / "flight", spec, {"run": sim}, settings, figures=figures)
-        return written + quad_files
     if sim is not None:
         written.append(_write_ticks(out / "ticks.csv", sim))
     if not figures:
         return written
-    from navstack import viz
-
-    figs: dict[str, Any] = {}
-    if plan is not None:
-        figs["path.png"] = viz.plan_figure(spec, plan, sim)
-    elif sim is not None:
-        figs["path.png"] = viz.path_figure(spec, {"run": sim})
-    if sim is not None:
-        figs["components.png"] = viz.components_figure(
-            sim, reference_label="waypoint reference" if plan is not None else "goal"
-        )
-        figs["velocities.png"] = viz.velocity_figure({"run": sim})
-        figs["lyapunov.png"] = viz.lyapunov_figure({"run": sim})
-        figs["clearance.png"] = viz.clearance_figure({"run": sim})
-    return written + _save(out, figs)
-
-
-def _write_figures(out: Path, spec: MapSpec, results: Mapping[str, SimResult]) -> list[Path]:
-    from navstack import viz  # plotting only here, at the edge
-
-    figs = {
-        "path.png": viz.path_figure(spec, results),
-        "velocities.png": viz.velocity_figure(results),
-        "lyapunov.png": viz.lyapunov_figure(results),
-        "clearance.png": viz.clearance_figure(results),
-        "comparison.png": viz.comparison_figure(spec, results),
-    }
-    return _save(out, figs)
+    return written + _save(out, kind.mission_figures(spec, plan, sim))

@@ -8,8 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from navstack.control import SaturationLaw, SharedController, SharedControllerConfig
-from navstack.control.alternatives import (
+from navstack.errors import ConfigError, UnknownNameError
+from navstack.robots.unicycle.guard import GuardConfig
+from navstack.robots.unicycle.laws import SaturationLaw
+from navstack.robots.unicycle.layers import (
     APFConfig,
     CBFConfig,
     CBFLayer,
@@ -18,13 +20,14 @@ from navstack.control.alternatives import (
     PotentialFieldLayer,
     cbf_filter,
 )
-from navstack.control.alternatives.dwa import DWAMemory, arc_points
-from navstack.control.guard import GuardConfig
-from navstack.errors import ConfigError, UnknownNameError
-from navstack.robots import Disturbance, Unicycle, UnicycleCommand, UnicycleState
-from navstack.scenario import LAYERS, RunSpec, build_controller
+from navstack.robots.unicycle.layers.dwa import DWAMemory, arc_points
+from navstack.robots.unicycle.loop import simulate
+from navstack.robots.unicycle.model import Disturbance, Unicycle, UnicycleCommand, UnicycleState
+from navstack.robots.unicycle.scenario import LAYERS, RunSpec, build_controller
+from navstack.robots.unicycle.shared import SharedController, SharedControllerConfig
 from navstack.sensors import Detection, RangeSensor
-from navstack.sim import ExitStatus, SimConfig, simulate
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
 from navstack.world import Box, Circle, World
 from navstack.world.mapfile import load_map
 

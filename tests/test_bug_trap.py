@@ -10,9 +10,9 @@ import pytest
 
 from navstack.mission import run_mission
 from navstack.planning import load_preset
-from navstack.scenario import RunSpec
-from navstack.sim.result import ExitStatus
-from navstack.sim.simulate import SimConfig
+from navstack.robots.unicycle.scenario import RunSpec
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
 from navstack.world.fcl_world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec

@@ -7,15 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from navstack.control.laws import (
+from navstack.control.saturation import sigma
+from navstack.robots.unicycle.laws import (
     SaturationGains,
     SaturationLaw,
     SensorNoiseLaw,
     lyapunov,
     lyapunov_rate,
 )
-from navstack.control.saturation import sigma
-from navstack.control.vectors import (
+from navstack.robots.unicycle.vectors import (
     heading_unsafe,
     left_pseudo_inverse,
     null_space_projection,

@@ -13,31 +13,30 @@ import pytest
 import yaml
 
 from navstack.cli import main as cli_main
-from navstack.control.guard import GuardConfig
-from navstack.control.laws import make_law
-from navstack.control.shared import SharedController, SharedControllerConfig
 from navstack.errors import ConfigError, NavstackError
 from navstack.experiments.backends import ProcessPoolBackend
 from navstack.experiments.fault_report import summarize_faults
+from navstack.experiments.kinds import get_kind
 from navstack.experiments.report import write_report
 from navstack.experiments.runner import run_spec
 from navstack.experiments.seeding import trial_seeds
 from navstack.experiments.spec import load_spec, parse_spec
-from navstack.experiments.trials import get_kind
-from navstack.robots.unicycle import UnicycleState
-from navstack.scenario import RunSpec, _faulted_parts, run_unicycle
+from navstack.robots.unicycle.faults import FaultySensor, HeldCommandLayer
+from navstack.robots.unicycle.guard import GuardConfig
+from navstack.robots.unicycle.laws import make_law
+from navstack.robots.unicycle.model import UnicycleState
+from navstack.robots.unicycle.scenario import RunSpec, _faulted_parts, run_unicycle
+from navstack.robots.unicycle.shared import SharedController, SharedControllerConfig
 from navstack.sensors.range_sensor import RangeSensor, RangeSensorConfig
 from navstack.sim.faults import (
     THESIS_ALPHA,
     DropoutLatency,
     FaultConfig,
-    FaultySensor,
-    HeldCommandLayer,
     fault_rng,
     faults_from_mapping,
     parse_fault_option,
 )
-from navstack.sim.simulate import SimConfig
+from navstack.sim.loop import SimConfig
 from navstack.world.fcl_world import World
 from navstack.world.mapfile import load_map
 from navstack.world.shapes import Circle
@@ -231,7 +230,7 @@ def test_a_held_disturbance_stays_at_its_bound_for_the_whole_run() -> None:
 
 
 def test_a_held_disturbance_within_its_bound_is_inside_the_assumptions() -> None:
-    from navstack.control.assumptions import check_unicycle
+    from navstack.robots.unicycle.assumptions import check_unicycle
 
     spec = _map()
     alone = FaultConfig(disturbance_hold=True)
@@ -373,7 +372,7 @@ def test_a_faulted_monte_carlo_runs_end_to_end(tmp_path: Path) -> None:
 
 
 def test_check_unicycle_names_the_injected_fault() -> None:
-    from navstack.control.assumptions import check_unicycle
+    from navstack.robots.unicycle.assumptions import check_unicycle
 
     spec = _map()
     assert check_unicycle(spec, _short()) == []
@@ -385,7 +384,7 @@ def test_check_unicycle_names_the_injected_fault() -> None:
 
 
 def test_fault_summary_and_figure_on_hand_made_rows() -> None:
-    from navstack.experiments.report import wilson_interval
+    from navstack.experiments.stats import wilson_interval
     from navstack.viz.faults import fault_figure
 
     def row(i: int, faults: dict[str, float], status: str, clearance: float) -> dict[str, Any]:

@@ -43,20 +43,23 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from navstack.control.alternatives import (
+from navstack.mission import plan_map, run_mission
+from navstack.planning import load_preset
+from navstack.robots.unicycle.kind import suggested_duration
+from navstack.robots.unicycle.layer import AvoidanceLayer
+from navstack.robots.unicycle.layers import (
     APFConfig,
     DWAConfig,
     DynamicWindowLayer,
     PotentialFieldLayer,
 )
-from navstack.control.layer import AvoidanceLayer
-from navstack.mission import plan_map, run_mission, suggested_duration
-from navstack.planning import load_preset
-from navstack.robots import Unicycle, UnicycleState
-from navstack.scenario import RunSpec, run_unicycle, thesis_disturbance
+from navstack.robots.unicycle.loop import simulate
+from navstack.robots.unicycle.model import Unicycle, UnicycleState
+from navstack.robots.unicycle.result import SimResult
+from navstack.robots.unicycle.scenario import RunSpec, run_unicycle, thesis_disturbance
 from navstack.sensors import RangeSensor
 from navstack.sequencing import WaypointSequencer
-from navstack.sim import SimConfig, SimResult, simulate
+from navstack.sim.loop import SimConfig
 from navstack.world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec

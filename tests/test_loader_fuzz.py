@@ -275,9 +275,9 @@ import json, sys
 from navstack.errors import NavstackError
 from navstack.mission import plan_map
 from navstack.planning import PlannerConfig
-from navstack.scenario import RunSpec, run_unicycle
+from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
 from navstack.sensors import RangeSensor
-from navstack.sim import SimConfig
+from navstack.sim.loop import SimConfig
 from navstack.world import World
 from navstack.world.mapfile import parse_map
 

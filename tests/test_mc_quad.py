@@ -89,7 +89,7 @@ def test_bad_quad_specs_are_one_line_errors(change: dict[str, Any], message: str
 
 
 def test_spheres_closer_than_2r_to_another_obstacle_are_outside_the_assumptions() -> None:
-    from navstack.experiments.quad_trials import _assumptions
+    from navstack.experiments.kinds.quad import _assumptions
 
     assert _assumptions({"min_gap": 0.12, "robot_radius": 0.25}) == (
         "obstacles 0.120 m apart < 2r = 0.5 m"

@@ -17,14 +17,10 @@ import pytest
 
 from navstack.experiments import command
 from navstack.experiments.backends import Backend
-from navstack.experiments.report import (
-    Z95,
-    build_report,
-    summarize,
-    wilson_interval,
-)
+from navstack.experiments.report import build_report, summarize
 from navstack.experiments.runner import run_spec
 from navstack.experiments.spec import parse_spec
+from navstack.experiments.stats import Z95, wilson_interval
 from navstack.experiments.store import ResultStore
 from navstack.viz.montecarlo import box_figure, clearance_histogram, success_figure
 

@@ -21,11 +21,11 @@ import yaml
 from navstack.errors import ConfigError, NavstackError
 from navstack.experiments import command
 from navstack.experiments.backends import Backend, DaskBackend, ProcessPoolBackend
+from navstack.experiments.kinds import get_kind
 from navstack.experiments.runner import run_spec
 from navstack.experiments.seeding import trial_seeds
 from navstack.experiments.spec import load_spec, parse_spec
 from navstack.experiments.store import TIMING_COLUMNS, ResultStore
-from navstack.experiments.trials import get_kind
 from navstack.world.fcl_world import World
 
 ROOT = Path(__file__).resolve().parents[1]

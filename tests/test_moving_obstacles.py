@@ -17,22 +17,24 @@ import numpy as np
 import pytest
 import yaml
 
-from navstack.control.closing import advance, closing_speed
-from navstack.control.guard import GuardConfig, guard_speed
-from navstack.control.layer import AvoidanceLayer
-from navstack.control.quad_sensing import Candidate, QuadObstacleSensor
-from navstack.control.shared import SharedController
 from navstack.errors import ConfigError, MapError
 from navstack.mission import plan_map, planner_world
-from navstack.quad_scenario import QuadRunSpec, build_quad_controller
-from navstack.robots.quad_translational import InputDisturbance, TranslationalModel
-from navstack.robots.unicycle import Unicycle, UnicycleState
-from navstack.scenario import RunSpec, build_shared_controller, thesis_disturbance
+from navstack.robots.quad.loop import QuadSimConfig, TranslationalPlant, simulate_quad
+from navstack.robots.quad.scenario import QuadRunSpec, build_quad_controller
+from navstack.robots.quad.sensing import Candidate, QuadObstacleSensor
+from navstack.robots.quad.translational import InputDisturbance, TranslationalModel
+from navstack.robots.unicycle.closing import advance, closing_speed
+from navstack.robots.unicycle.guard import GuardConfig, guard_speed
+from navstack.robots.unicycle.layer import AvoidanceLayer
+from navstack.robots.unicycle.loop import simulate
+from navstack.robots.unicycle.model import Unicycle, UnicycleState
+from navstack.robots.unicycle.result import SimResult
+from navstack.robots.unicycle.scenario import RunSpec, build_shared_controller, thesis_disturbance
+from navstack.robots.unicycle.shared import SharedController
 from navstack.sensors.range_sensor import Detection, RangeSensor, RangeSensorConfig
-from navstack.sequencing.quad_reference import WaypointReference
-from navstack.sim.quad_loop import QuadSimConfig, TranslationalPlant, simulate_quad
-from navstack.sim.result import ExitStatus, SimResult
-from navstack.sim.simulate import SimConfig, simulate
+from navstack.sequencing import WaypointSequencer
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
 from navstack.world.fcl_world import World, signed_distance, translated
 from navstack.world.mapfile import load_map, parse_map
 from navstack.world.motion import ConstantVelocity, Waypoints
@@ -387,7 +389,7 @@ def _fly(spec: MapSpec, seed: int, *, relative: bool) -> tuple[str, float]:
     res = simulate_quad(
         sensor=sensor_type(world, spec.robot_radius),
         controller=build_quad_controller(spec, run),
-        reference=WaypointReference(plan_map(spec, seed=seed).path),
+        goal=WaypointSequencer(plan_map(spec, seed=seed).path),
         start=np.asarray(spec.start, dtype=float),
         plant=TranslationalPlant(TranslationalModel(run.model)),
         disturbance=InputDisturbance(alpha=run.model.alpha, kind=run.disturbance),
@@ -438,19 +440,23 @@ def test_figures_draw_moving_obstacles_at_t0_with_their_track() -> None:
 
 def test_random_placement_with_a_speed_moves_across_the_path() -> None:
     from navstack.errors import ConfigError
+    from navstack.experiments.kinds.base import (
+        check_unplanned,
+        place_unplanned,
+        placed_motion,
+    )
     from navstack.experiments.params import Where
-    from navstack.experiments.trials import _check_unplanned, _place_unplanned, placed_motion
 
     spec = load_map(ROOT / "maps" / "moving_field.yaml")
     static = World.from_map(spec)
     where = Where("spec.yaml", "params.unplanned")
     base = {"placement": "random", "count": 6, "radius": 0.4}
-    plain = _check_unplanned(base, where)
-    moving = _check_unplanned(
+    plain = check_unplanned(base, where)
+    moving = check_unplanned(
         {**base, "speed": {"uniform": [0.1, 0.5]}, "heading": "crossing"}, where
     )
-    a = _place_unplanned(plain, spec, static, spec.start, spec.goal, np.random.default_rng(4))  # type: ignore[arg-type]
-    b = _place_unplanned(moving, spec, static, spec.start, spec.goal, np.random.default_rng(4))  # type: ignore[arg-type]
+    a = place_unplanned(plain, spec, static, spec.start, spec.goal, np.random.default_rng(4))  # type: ignore[arg-type]
+    b = place_unplanned(moving, spec, static, spec.start, spec.goal, np.random.default_rng(4))  # type: ignore[arg-type]
     assert all("velocity" not in o for o in a) and placed_motion(a) == {}
     assert a[0]["center"] == b[0]["center"]  # the draws for a velocity follow each placement
     for o in b:  # the start-goal line is the x axis: crossing means along ±y
@@ -459,7 +465,8 @@ def test_random_placement_with_a_speed_moves_across_the_path() -> None:
     motions = placed_motion(b)
     assert set(motions) == {o["id"] for o in b}
     # a trial with moving obstacles is outside the (static-obstacle) assumptions, either kind
-    from navstack.experiments.trials import TRIAL_KINDS, moving_count
+    from navstack.experiments.kinds import TRIAL_KINDS
+    from navstack.experiments.kinds.base import moving_count
 
     for kind in ("unicycle_mission", "quad_mission"):
         check = TRIAL_KINDS.get(kind)().assumptions
@@ -469,9 +476,9 @@ def test_random_placement_with_a_speed_moves_across_the_path() -> None:
     assert moving_count("map", spec) == {"moving": len(spec.motion)}
     assert moving_count(a, spec) == {}
     with pytest.raises(ConfigError, match="a heading needs a speed"):
-        _check_unplanned({**base, "heading": "crossing"}, where)
+        check_unplanned({**base, "heading": "crossing"}, where)
     with pytest.raises(ConfigError, match="expected random or crossing"):
-        _check_unplanned({**base, "speed": 0.2, "heading": "sideways"}, where)
+        check_unplanned({**base, "speed": 0.2, "heading": "sideways"}, where)
 
 
 def test_run_spec_carries_the_closing_horizon_to_the_controller() -> None:
@@ -489,7 +496,7 @@ def test_run_spec_carries_the_closing_horizon_to_the_controller() -> None:
 def test_cbf_rows_ask_for_the_closing_speed_of_a_moving_piece() -> None:
     """ḣ_i = a_i·u − n_i·v_o,i: an approaching piece raises its row by n_i·v_o,i exactly, a
     static one is unchanged."""
-    from navstack.control.alternatives.cbf import CBFConfig, barrier_rows
+    from navstack.robots.unicycle.layers.cbf import CBFConfig, barrier_rows
 
     cfg = CBFConfig(radius=0.35)
     state = UnicycleState(0.0, 0.0, 0.3)
@@ -504,7 +511,7 @@ def test_cbf_rows_ask_for_the_closing_speed_of_a_moving_piece() -> None:
 def test_cbf_keeps_out_of_moving_obstacles() -> None:
     """The CBF layer on the moving field stays out of the region (ignoring the velocities it
     enters by about 0.16 m on these seeds, measured)."""
-    from navstack.scenario import run_unicycle
+    from navstack.robots.unicycle.scenario import run_unicycle
 
     spec = load_map(ROOT / "maps" / "moving_field.yaml")
     for seed in (0, 1):

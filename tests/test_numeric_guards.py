@@ -12,15 +12,29 @@ import numpy as np
 import pytest
 import yaml
 
-from navstack.control import GuardConfig, SaturationLaw, SharedController, SharedControllerConfig
-from navstack.control.shared import ControlInfo, ControllerMemory
 from navstack.errors import NavstackError
-from navstack.robots import Disturbance, Unicycle, UnicycleCommand, UnicycleConfig, UnicycleState
-from navstack.scenario import RunSpec
+from navstack.robots.unicycle.guard import GuardConfig
+from navstack.robots.unicycle.laws import SaturationLaw
+from navstack.robots.unicycle.loop import unicycle_simulation
+from navstack.robots.unicycle.model import (
+    Disturbance,
+    Unicycle,
+    UnicycleCommand,
+    UnicycleConfig,
+    UnicycleState,
+)
+from navstack.robots.unicycle.result import SimResult
+from navstack.robots.unicycle.scenario import RunSpec
+from navstack.robots.unicycle.shared import (
+    ControlInfo,
+    ControllerMemory,
+    SharedController,
+    SharedControllerConfig,
+)
 from navstack.sensors import RangeSensor, RangeSensorConfig
 from navstack.sensors.range_sensor import Detection, SensorReading
-from navstack.sim import ExitStatus, SimConfig
-from navstack.sim.simulate import Simulation
+from navstack.sim.loop import SimConfig, Simulation
+from navstack.sim.status import ExitStatus
 from navstack.world import Circle, World
 from navstack.world.mapfile import parse_map
 
@@ -102,7 +116,7 @@ class _BadRobot(Unicycle):
         return UnicycleState(INF, nxt.y, nxt.theta) if self.calls == BAD_TICK else nxt
 
 
-def _sim(**parts: Any) -> Simulation:
+def _sim(**parts: Any) -> Simulation[UnicycleState, SimResult]:
     world = World([Circle(id="rock", center=(3.0, 0.3), radius=0.5)], dim=2)
     controller_cls: Callable[..., SharedController] = parts.pop("controller_cls", SharedController)
     kwargs: dict[str, Any] = {
@@ -119,7 +133,7 @@ def _sim(**parts: Any) -> Simulation:
         "config": SimConfig(dt=DT, duration=5.0),
     }
     kwargs.update(parts)
-    return Simulation(**kwargs)
+    return unicycle_simulation(**kwargs)
 
 
 @pytest.mark.parametrize(

@@ -10,15 +10,15 @@ from typing import Any
 import numpy as np
 import pytest
 
-from navstack.control.quad_sensing import QuadObstacleSensor
 from navstack.errors import ConfigError, NavstackError
+from navstack.experiments.kinds import get_kind
 from navstack.experiments.seeding import trial_seeds
 from navstack.experiments.spec import parse_spec
-from navstack.experiments.trials import get_kind
-from navstack.quad_scenario import QuadRunSpec, run_quad, scenario
+from navstack.robots.quad.faults import FaultyQuadSensor
+from navstack.robots.quad.result import QuadResult
+from navstack.robots.quad.scenario import QuadRunSpec, run_quad, scenario
+from navstack.robots.quad.sensing import QuadObstacleSensor
 from navstack.sim.faults import FaultConfig, fault_rng
-from navstack.sim.quad_faults import FaultyQuadSensor
-from navstack.sim.quad_result import QuadResult
 from navstack.world.fcl_world import World
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -132,7 +132,7 @@ def test_quad_noise_displaces_each_sensed_obstacle_within_its_bound() -> None:
             shifts.append(e.clearance - c.clearance)
     assert max(shifts) > 0.8 * bound and min(shifts) < 0.2 * bound  # fills the ball
     # a run under it is outside the assumptions, and differs from the exact one
-    from navstack.control.assumptions import check_quad
+    from navstack.robots.quad.assumptions import check_quad
 
     assert check_quad(spec, run) == ["fault noise: bound 4 x 0.1 r"]
     assert not np.array_equal(run_quad(spec, run).position, run_quad(*_fig6_1()).position)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from navstack.control.quad_geometry import (
+from navstack.robots.quad.geometry import (
     BoxRegion,
     SphereRegion,
     braking_margin,

@@ -8,8 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from navstack.control.quad_geometry import make_region
-from navstack.control.quad_laws import (
+from navstack.errors import ConfigError
+from navstack.robots.quad.geometry import make_region
+from navstack.robots.quad.laws import (
     CircleTarget,
     Reference,
     StaticGoal,
@@ -18,14 +19,13 @@ from navstack.control.quad_laws import (
     lyapunov_rate,
     tracking_command,
 )
-from navstack.control.quad_sensing import Candidate
-from navstack.control.quad_shared import (
+from navstack.robots.quad.sensing import Candidate
+from navstack.robots.quad.shared import (
     QuadControllerConfig,
     QuadSharedController,
     QuadSwitchConfig,
 )
-from navstack.errors import ConfigError
-from navstack.robots.quad_translational import (
+from navstack.robots.quad.translational import (
     InputDisturbance,
     TranslationalConfig,
     TranslationalModel,

@@ -17,18 +17,18 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from navstack.control.alternatives.quad_apf import QuadAPFConfig, field_command
-from navstack.control.alternatives.quad_cbf import (
+from navstack.errors import ConfigError, UnknownNameError
+from navstack.robots.quad.laws import Reference, tracking_command
+from navstack.robots.quad.layers.apf import QuadAPFConfig, field_command
+from navstack.robots.quad.layers.cbf import (
     QuadCBFConfig,
     barrier_rows,
     hocbf_filter,
     max_braking,
 )
-from navstack.control.alternatives.quad_common import Piece, velocity_cutoff
-from navstack.control.quad_laws import Reference, tracking_command
-from navstack.control.quad_shared import QuadControllerConfig, QuadSharedController
-from navstack.errors import ConfigError, UnknownNameError
-from navstack.quad_scenario import QUAD_LAYERS, QUAD_PRESETS, QuadRunSpec, run_quad, scenario
+from navstack.robots.quad.layers.common import Piece, velocity_cutoff
+from navstack.robots.quad.scenario import QUAD_LAYERS, QUAD_PRESETS, QuadRunSpec, run_quad, scenario
+from navstack.robots.quad.shared import QuadControllerConfig, QuadSharedController
 from navstack.world.shapes import Sphere
 from navstack.world.spec import MapSpec
 
@@ -134,9 +134,10 @@ def test_apf_is_the_tracking_law_when_nothing_is_sensed_or_in_range() -> None:
     assert active and u[0] < tracking_command(p, v, ref, alpha, u_max)[0]  # pushed back
 
 
-def test_apf_local_minimum_is_a_hover_until_the_time_limit() -> None:
+def test_apf_local_minimum_is_a_hover_that_the_stall_rule_ends() -> None:
     """A goal straight behind a sphere, no disturbance: attraction and repulsion balance on the
-    line; the run rests short of the sphere and ends at its time limit (no stall loop)."""
+    line; the run rests short of the sphere, and the one loop's stall rule (no 0.25 m of
+    progress in 30 s) ends it ``stalled`` before its time limit."""
     spec = MapSpec(
         name="apf_trap",
         dim=3,
@@ -151,8 +152,8 @@ def test_apf_local_minimum_is_a_hover_until_the_time_limit() -> None:
     run = QuadRunSpec(preset="qdrone", layer="apf", disturbance="none", duration=40.0)
     res = run_quad(spec, run)
     m = res.metrics()
-    assert m.status == "timeout" and not m.reached_goal
-    assert res.ticks == 4000  # ended at its limit
+    assert m.status == "stalled" and not m.reached_goal
+    assert res.ticks < 4000  # ended by the stall rule, not at its limit
     assert m.min_clearance_minus_r > 0.0
     end = res.position[-1]
     assert 3.0 < end[0] < 5.0 - 1.0 - 0.25 and abs(end[1]) < 1e-6 and abs(end[2]) < 1e-6

@@ -8,32 +8,18 @@ import numpy as np
 import pytest
 
 from navstack.cli import main
-from navstack.mission import planner_world, run_quad_mission
+from navstack.mission import planner_world, run_mission
 from navstack.planning import load_preset, path_is_valid
-from navstack.quad_scenario import scenario
-from navstack.sequencing import SequencerConfig
-from navstack.sequencing.quad_reference import WaypointReference
-from navstack.sim.result import ExitStatus
+from navstack.robots.quad.scenario import scenario
+from navstack.sim.status import ExitStatus
 
 MAPS = Path(__file__).resolve().parents[1] / "maps"
-
-
-def test_waypoint_reference_moves_on_from_the_flown_position() -> None:
-    ref = WaypointReference(
-        [[0, 0, 0], [1, 0, 0], [1, 1, 0]], SequencerConfig(acceptance_radius=0.2)
-    )
-    assert ref.final_goal == (1.0, 1.0, 0.0) and not ref.moving
-    assert np.allclose(ref(0.0).position, [1, 0, 0]) and not ref(0.0).velocity.any()
-    ref.observe(0.1, np.array([0.5, 0.0, 0.0]))
-    assert ref.progress == 1
-    ref.observe(0.2, np.array([0.95, 0.1, 0.0]))
-    assert ref.progress == 2 and np.allclose(ref(0.2).position, [1, 1, 0])
 
 
 @pytest.mark.parametrize("seed", range(3))
 def test_fig6_3_planned_and_flown_safely(seed: int) -> None:
     spec, run = scenario("fig6_3", seed=seed)
-    mission = run_quad_mission(spec, run, load_preset("rrt"))
+    mission = run_mission(spec, run, load_preset("rrt"))
     assert mission.plan is not None and mission.plan.solved
     assert mission.plan.path.shape[1] == 3
     assert path_is_valid(planner_world(spec), mission.plan.path, spec.robot_radius + 0.25)
@@ -46,6 +32,10 @@ def test_fig6_3_planned_and_flown_safely(seed: int) -> None:
     assert np.allclose(sim.reference[-1], spec.goal)
     handed = {tuple(np.round(p, 9)) for p in sim.reference}
     assert handed <= {tuple(np.round(p, 9)) for p in mission.plan.path}
+    # the sequencer's waypoint index is recorded, moves forward only and ends on the goal
+    assert (np.diff(sim.goal_index) >= 0).all() and sim.goal_index[0] == 1
+    assert sim.goal_index[-1] == mission.plan.path.shape[0] - 1
+    assert m["waypoints_reached"] == mission.plan.path.shape[0] - 1
 
 
 def test_cli_runs_a_3d_map_with_the_quad(
@@ -55,7 +45,9 @@ def test_cli_runs_a_3d_map_with_the_quad(
     assert main(["run", str(MAPS / "fig6_3.yaml"), "--out", str(out), "--no-figures"]) == 0
     text = capsys.readouterr().out
     assert "quad-rotor (thesis_sim, translational)" in text and "rrt: exact" in text
-    assert (out / "metrics.json").is_file() and (out / "flight" / "metrics.json").is_file()
+    # one layout for every robot: metrics.json and the tick table at the top of --out
+    assert (out / "metrics.json").is_file() and (out / "ticks.csv").is_file()
+    assert not (out / "flight").exists()
     assert main(["run", str(MAPS / "fig6_3.yaml"), "--robot", "unicycle"]) == 2
     assert "the unicycle needs a 2-D map" in capsys.readouterr().err
     assert main(["run", str(MAPS / "fig6_6.yaml")]) == 2  # a moving target is not planned for

@@ -8,14 +8,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from navstack.control.quad_geometry import braking_margin, max_accel_along
-from navstack.control.quad_laws import (
+from navstack.errors import ConfigError
+from navstack.robots.quad.geometry import braking_margin, max_accel_along
+from navstack.robots.quad.laws import (
     QuadAvoidanceConfig,
     margin_rate,
     shared_avoidance_command,
 )
-from navstack.errors import ConfigError
-from navstack.robots.quad_translational import (
+from navstack.robots.quad.translational import (
     TranslationalConfig,
     TranslationalModel,
     TranslationalState,

@@ -10,19 +10,21 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from navstack.control.quad_geometry import make_region
-from navstack.control.quad_laws import StaticGoal
-from navstack.control.quad_sensing import Candidate, QuadObstacleSensor
-from navstack.control.quad_shared import QuadControllerConfig, QuadSharedController
-from navstack.quad_outputs import QUAD_METRIC_COLUMNS, write_quad_run
-from navstack.quad_scenario import QUAD_PRESETS, QuadRunSpec, run_quad, scenario
-from navstack.sim.result import ExitStatus
-from navstack.viz import (
+from navstack.outputs import write_run
+from navstack.robots.quad.figures import (
     quad_lyapunov_figure,
     quad_motion_figure,
     quad_path_figure,
     quad_position_figure,
 )
+from navstack.robots.quad.geometry import make_region
+from navstack.robots.quad.kind import METRIC_COLUMNS as QUAD_METRIC_COLUMNS
+from navstack.robots.quad.laws import StaticGoal
+from navstack.robots.quad.scenario import QUAD_PRESETS, QuadRunSpec, run_quad, scenario
+from navstack.robots.quad.sensing import Candidate, QuadObstacleSensor
+from navstack.robots.quad.shared import QuadControllerConfig, QuadSharedController
+from navstack.robots.registry import get_robot
+from navstack.sim.status import ExitStatus
 from navstack.world.fcl_world import World
 from navstack.world.shapes import Box, Sphere
 from navstack.world.spec import MapSpec
@@ -31,7 +33,9 @@ from navstack.world.spec import MapSpec
 def test_write_quad_run_writes_metrics_ticks_and_figures(tmp_path: Path) -> None:
     spec, run = scenario("fig6_1", plant="translational", duration=3.0)
     res = run_quad(spec, run)
-    files = write_quad_run(tmp_path, spec, {"translational": res}, {"preset": run.preset})
+    files = write_run(
+        tmp_path, spec, {"translational": res}, {"preset": run.preset}, robot=get_robot("quad")
+    )
     names = sorted(p.name for p in files)
     assert names == sorted(
         [

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from navstack.errors import ConfigError
-from navstack.robots.quad_rigid import (
+from navstack.robots.quad.rigid import (
     QuadParams,
     RigidState,
     allocate_rotor_speeds,

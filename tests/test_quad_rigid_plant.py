@@ -9,14 +9,14 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
-from navstack.control.quad_inner import (
+from navstack.errors import ConfigError
+from navstack.robots.quad.inner import (
     InnerLoopConfig,
     attitude_from_thrust,
     clip_thrust_vector,
 )
-from navstack.errors import ConfigError
-from navstack.robots.quad_plant import DesiredTranslational, PlantState, RigidBodyPlant
-from navstack.robots.quad_rigid import QuadParams, euler_to_rotation
+from navstack.robots.quad.plant import DesiredTranslational, PlantState, RigidBodyPlant
+from navstack.robots.quad.rigid import QuadParams, euler_to_rotation
 
 DT = 0.01  # outer-loop tick, s
 ZERO = np.zeros(3)

@@ -3,7 +3,7 @@
 Random layouts of spheres and boxes (any rotation) near the straight line from the start to
 the goal, random start and goal, both limit presets (``thesis_sim``, ``qdrone``), random r and
 control period, and disturbance realisations within α, all inside what
-:func:`navstack.control.assumptions.check_quad` states: ``uniform`` (a fresh uniform draw per
+:func:`navstack.robots.quad.assumptions.check_quad` states: ``uniform`` (a fresh uniform draw per
 tick, as the simulation does), ``constant`` (one vector, each component in ``[-α_i, α_i]``,
 held for the run), ``extreme`` (every component at ``±α_i``, signs drawn per tick), and two
 adversarial ones computed from the state each tick: ``toward`` (the acceleration ``-δ`` points
@@ -39,17 +39,13 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from numpy.typing import NDArray
 
-from navstack.control.assumptions import (
-    _TOUCH,
-    QuadAssumptions,
-    check_quad,
-    surface_distance_3d,
-)
-from navstack.control.quad_laws import QuadAvoidanceConfig, StaticGoal
-from navstack.control.quad_sensing import QuadObstacleSensor
-from navstack.quad_scenario import QuadRunSpec, build_quad_controller
-from navstack.robots.quad_translational import TranslationalModel, TranslationalState
-from navstack.sim.quad_loop import QuadSimConfig, TranslationalPlant, simulate_quad
+from navstack.robots.checks import TOUCH
+from navstack.robots.quad.assumptions import QuadAssumptions, check_quad, surface_distance_3d
+from navstack.robots.quad.laws import QuadAvoidanceConfig
+from navstack.robots.quad.loop import QuadSimConfig, TranslationalPlant, simulate_quad
+from navstack.robots.quad.scenario import QuadRunSpec, build_quad_controller
+from navstack.robots.quad.sensing import QuadObstacleSensor
+from navstack.robots.quad.translational import TranslationalModel, TranslationalState
 from navstack.world import Box, World
 from navstack.world.mapfile import load_map, validate_map
 from navstack.world.shapes import Obstacle, Sphere
@@ -137,7 +133,7 @@ def simulate_case(case: QuadCase) -> float:
     res = simulate_quad(
         sensor=QuadObstacleSensor(world, spec.robot_radius),
         controller=build_quad_controller(spec, run),
-        reference=StaticGoal((spec.goal[0], spec.goal[1], spec.goal[2])),
+        goal=(spec.goal[0], spec.goal[1], spec.goal[2]),
         start=np.asarray(spec.start, dtype=float),
         plant=plant,
         disturbance=drawn,  # type: ignore[arg-type]
@@ -249,7 +245,7 @@ def test_quad_avoidance_region_never_entered(case: QuadCase) -> None:
 def _touching_pairs(spec: MapSpec) -> int:
     """Pairs of obstacles whose surfaces touch or overlap."""
     obs = spec.all_obstacles
-    return sum(surface_distance_3d(a, b) <= _TOUCH for i, a in enumerate(obs) for b in obs[i + 1 :])
+    return sum(surface_distance_3d(a, b) <= TOUCH for i, a in enumerate(obs) for b in obs[i + 1 :])
 
 
 def _obstacle_yaml(ob: Obstacle) -> dict[str, Any]:

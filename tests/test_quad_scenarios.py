@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from navstack.control.quad_shared import QuadSwitchConfig
 from navstack.errors import ConfigError, UnknownNameError
-from navstack.quad_scenario import (
+from navstack.robots.quad.result import QuadResult
+from navstack.robots.quad.scenario import (
     QUAD_PRESETS,
     QUAD_SCENARIOS,
     QuadRunSpec,
@@ -21,8 +21,8 @@ from navstack.quad_scenario import (
     scenario,
     summary_line,
 )
-from navstack.sim.quad_result import QuadResult
-from navstack.sim.result import ExitStatus
+from navstack.robots.quad.shared import QuadSwitchConfig
+from navstack.sim.status import ExitStatus
 from navstack.world.shapes import Box, Sphere
 
 SEEDS = range(20)
@@ -84,7 +84,7 @@ def test_fig6_7_structures_block_the_straight_path() -> None:
 
 
 def test_run_quad_rejects_2d_maps() -> None:
-    from navstack.quad_scenario import MAPS_DIR
+    from navstack.robots.quad.scenario import MAPS_DIR
     from navstack.world.mapfile import load_map
 
     with pytest.raises(ConfigError, match="3-D"):

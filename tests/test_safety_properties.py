@@ -2,7 +2,7 @@
 
 Random layouts of circles, boxes and convex polygons, random starts, goals, headings, run
 settings and disturbance realisations, all drawn inside what
-:mod:`navstack.control.assumptions` states. Property: the avoidance region is never entered,
+:mod:`navstack.robots.unicycle.assumptions` states. Property: the avoidance region is never entered,
 ``min clearance - r >= -1 mm``, with the clearance measured by the simulation on the true
 geometry.
 
@@ -40,12 +40,16 @@ from numpy.typing import NDArray
 from shapely.geometry import MultiPoint, Point
 from shapely.geometry import Polygon as ShapelyPolygon
 
-from navstack.control.assumptions import UnicycleAssumptions, check_unicycle, surface_distance
-from navstack.robots import Disturbance, Unicycle, UnicycleState
-from navstack.scenario import RunSpec, build_controller, thesis_disturbance
+from navstack.robots.unicycle.assumptions import (
+    UnicycleAssumptions,
+    check_unicycle,
+    surface_distance,
+)
+from navstack.robots.unicycle.loop import unicycle_simulation
+from navstack.robots.unicycle.model import Disturbance, Unicycle, UnicycleState
+from navstack.robots.unicycle.scenario import RunSpec, build_controller, thesis_disturbance
 from navstack.sensors import RangeSensor, RangeSensorConfig
-from navstack.sim import SimConfig
-from navstack.sim.simulate import Simulation
+from navstack.sim.loop import SimConfig
 from navstack.world import Box, Circle, Polygon, World
 from navstack.world.mapfile import load_map, validate_map
 from navstack.world.shapes import Obstacle
@@ -152,7 +156,7 @@ def simulate_case(case: Case) -> float:
         if case.mode == "toward"
         else Unicycle(run.robot)
     )
-    sim = Simulation(
+    sim = unicycle_simulation(
         world=world,
         robot=robot,
         controller=build_controller(spec, run),

@@ -10,9 +10,10 @@ from typing import Any
 
 import numpy as np
 
-from navstack.control.assumptions import check_unicycle
-from navstack.scenario import RunSpec, run_unicycle
-from navstack.sim import ExitStatus, SimConfig
+from navstack.robots.unicycle.assumptions import check_unicycle
+from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
 from navstack.world import World
 from navstack.world.mapfile import parse_map
 

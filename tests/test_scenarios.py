@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from navstack.scenario import RunSpec, run_unicycle
-from navstack.sim import ExitStatus
+from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
+from navstack.sim.status import ExitStatus
 from navstack.world.mapfile import load_map
 
 MAPS = Path(__file__).resolve().parents[1] / "maps"

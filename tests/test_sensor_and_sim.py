@@ -8,12 +8,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from navstack.control import GuardConfig, SaturationLaw, SharedController, SharedControllerConfig
 from navstack.errors import ConfigError
-from navstack.robots import Disturbance, Unicycle, UnicycleState
-from navstack.scenario import RunSpec, run_unicycle
+from navstack.robots.unicycle.guard import GuardConfig
+from navstack.robots.unicycle.laws import SaturationLaw
+from navstack.robots.unicycle.loop import simulate
+from navstack.robots.unicycle.model import Disturbance, Unicycle, UnicycleState
+from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
+from navstack.robots.unicycle.shared import SharedController, SharedControllerConfig
 from navstack.sensors import RangeSensor, RangeSensorConfig
-from navstack.sim import ExitStatus, SimConfig, simulate
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
 from navstack.world import Box, Circle, World
 from navstack.world.mapfile import load_map
 

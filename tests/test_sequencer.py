@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from navstack.errors import ConfigError
-from navstack.scenario import RunSpec, run_unicycle
+from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
 from navstack.sequencing import SequencerConfig, WaypointSequencer, next_index
-from navstack.sim.result import ExitStatus
-from navstack.sim.simulate import SimConfig
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
 from navstack.world.spec import MapSpec
 
 PATH = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [8.0, 4.0]])

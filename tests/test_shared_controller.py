@@ -7,16 +7,14 @@ import math
 import numpy as np
 import pytest
 
-from navstack.control import (
-    GuardConfig,
-    SaturationLaw,
-    SharedController,
-    SharedControllerConfig,
-    guard_speed,
-)
-from navstack.robots import Disturbance, Unicycle, UnicycleState
+from navstack.robots.unicycle.guard import GuardConfig, guard_speed
+from navstack.robots.unicycle.laws import SaturationLaw
+from navstack.robots.unicycle.loop import simulate
+from navstack.robots.unicycle.model import Disturbance, Unicycle, UnicycleState
+from navstack.robots.unicycle.shared import SharedController, SharedControllerConfig
 from navstack.sensors import Detection, RangeSensor
-from navstack.sim import ExitStatus, SimConfig, simulate
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
 from navstack.world import Box, Circle, Polygon, World
 
 

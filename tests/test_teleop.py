@@ -18,7 +18,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from navstack.errors import ConfigError, NavstackError
-from navstack.sim.result import ExitStatus, SimResult
+from navstack.robots.unicycle.result import SimResult
+from navstack.sim.status import ExitStatus
 from navstack.teleop import (
     KEY_DIRECTIONS,
     KeyPress,

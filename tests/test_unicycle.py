@@ -8,8 +8,14 @@ import numpy as np
 import pytest
 
 from navstack.errors import ConfigError
-from navstack.robots import Disturbance, Unicycle, UnicycleCommand, UnicycleConfig, UnicycleState
-from navstack.robots.unicycle import se2_step
+from navstack.robots.unicycle.model import (
+    Disturbance,
+    Unicycle,
+    UnicycleCommand,
+    UnicycleConfig,
+    UnicycleState,
+    se2_step,
+)
 
 
 def _rk4(state: UnicycleState, vf: float, vl: float, w: float, dt: float, n: int) -> np.ndarray:

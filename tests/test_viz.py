@@ -26,17 +26,19 @@ from matplotlib.patches import Polygon as PolygonPatch
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.scenario import RunSpec, run_unicycle
-from navstack.sim import ExitStatus, SimConfig, SimResult
-from navstack.viz import (
+from navstack.robots.unicycle.figures import (
     clearance_figure,
     comparison_figure,
-    draw_map,
     lyapunov_figure,
     outcome_text,
     path_figure,
     velocity_figure,
 )
+from navstack.robots.unicycle.result import SimResult
+from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
+from navstack.sim.loop import SimConfig
+from navstack.sim.status import ExitStatus
+from navstack.viz import draw_map
 from navstack.world import Box, Circle, MapSpec, Polygon, Sphere
 
 matplotlib.use("Agg")
@@ -443,7 +445,7 @@ def test_figures_save_as_png_and_leave_pyplot_alone(
 
 def test_core_does_not_import_viz() -> None:
     code = (
-        "import sys, navstack, navstack.scenario, navstack.sim, navstack.world; "
+        "import sys, navstack, navstack.robots.unicycle.scenario, navstack.sim, navstack.world; "
         "print('navstack.viz' in sys.modules)"
     )
     out = subprocess.run(

@@ -3,7 +3,7 @@
 # (radius 0.3-0.6 m, unknown to the planner) placed at random, each crossing the start-goal
 # line at a constant speed drawn on [0, 0.5] m/s. The sensor reports each detection's
 # velocity: the shared controller uses it (closing-speed horizon T = 2 s and the guard's
-# closing-speed term, navstack/control/closing.py) and so does the CBF filter (its rows ask for
+# closing-speed term, navstack/robots/unicycle/closing.py) and so does the CBF filter (its rows ask for
 # the closing speed); the potential field and the dynamic window, as published, do not.
 # dt = 0.02 s and the commands of the whole study (one database, one report): see
 # compare_unicycle.yaml; add this file to the --run list.

@@ -55,11 +55,6 @@ def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
 
 
-def _warm_up() -> int:
-    importlib.import_module("navstack.experiments.runner")  # OMPL, FCL and the rest
-    return os.getpid()
-
-
 class ProcessPoolBackend(Backend):
     """A local pool of ``workers`` processes (``spawn`` start method: no inherited state).
 
@@ -67,11 +62,15 @@ class ProcessPoolBackend(Backend):
     ----------
     workers : int
         Number of worker processes (>= 1).
+    warm_up : callable, optional
+        A picklable top-level function each worker runs once at the start (unpickling it
+        imports its module, and with it the stack), so that the first tasks do not pay for
+        the imports; ``None``: no warm-up.
     """
 
     name = "process pool"
 
-    def __init__(self, workers: int) -> None:
+    def __init__(self, workers: int, warm_up: Callable[[], object] | None = None) -> None:
         if workers < 1:
             raise NavstackError(f"--workers must be >= 1, got {workers}")
         self.workers = workers
@@ -80,9 +79,8 @@ class ProcessPoolBackend(Backend):
             mp_context=multiprocessing.get_context("spawn"),
             initializer=_ignore_sigint,
         )
-        # start every worker and import the stack now, as a Dask LocalCluster does, so that
-        # the first tasks do not pay for it
-        cf.wait([self._pool.submit(_warm_up) for _ in range(workers)])
+        if warm_up is not None:  # start every worker now, as a Dask LocalCluster does
+            cf.wait([self._pool.submit(warm_up) for _ in range(workers)])
 
     def imap_unordered(self, fn: Callable[[T], R], tasks: Sequence[T]) -> Iterator[R]:
         queue = list(reversed(tasks))
@@ -187,7 +185,9 @@ class DaskBackend(Backend):
                 self._cluster.close()
 
 
-def make_backend(workers: int | None, dask: str | None) -> Backend:
+def make_backend(
+    workers: int | None, dask: str | None, warm_up: Callable[[], object] | None = None
+) -> Backend:
     """The back end the CLI options name.
 
     Parameters
@@ -196,10 +196,12 @@ def make_backend(workers: int | None, dask: str | None) -> Backend:
         Worker processes (default: the number of CPUs); 0 runs in this process.
     dask : str or None
         ``"local"`` or ``"tcp://HOST:PORT"`` for Dask, ``None`` for the process pool.
+    warm_up : callable, optional
+        Run once by each pool worker at the start (see :class:`ProcessPoolBackend`).
     """
     n = (os.cpu_count() or 1) if workers is None else workers
     if dask is not None:
         return DaskBackend(dask, max(n, 1))
     if n == 0:
         return Backend()
-    return ProcessPoolBackend(n)
+    return ProcessPoolBackend(n, warm_up)

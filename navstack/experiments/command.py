@@ -165,7 +165,7 @@ def add_parser(subparsers: Any) -> None:
 def run_montecarlo(args: argparse.Namespace) -> int:
     """Run the ``montecarlo`` sub-command; return the exit code (see the module docstring)."""
     from navstack.experiments.backends import make_backend
-    from navstack.experiments.runner import run_spec
+    from navstack.experiments.runner import run_spec, worker_ready
     from navstack.experiments.spec import load_spec
 
     spec = load_spec(args.spec)
@@ -175,7 +175,7 @@ def run_montecarlo(args: argparse.Namespace) -> int:
         f"{spec.total} trials = {spec.trials} x {len(spec.cells)} combination(s), "
         f"master seed {spec.master_seed}, {spec.batch_size} per task"
     )
-    with make_backend(args.workers, args.dask) as backend:
+    with make_backend(args.workers, args.dask, worker_ready) as backend:
         print(f"  back end: {backend.name} ({backend.workers} worker(s)); results: {db}")
         summary = run_spec(
             spec,

@@ -29,7 +29,6 @@ import math
 import sys
 from collections import Counter
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -37,8 +36,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import NavstackError
-from navstack.experiments.report import VIOLATION_TOLERANCE, load_rows, wilson_interval
+from navstack.experiments.report import load_rows
+from navstack.experiments.stats import VIOLATION_TOLERANCE, LayerStats, wilson_interval
 from navstack.experiments.store import open_existing
+from navstack.robots.registry import robot_for_trial_kind
 
 F64 = NDArray[np.float64]
 
@@ -60,64 +61,6 @@ HEADER = (
     "compute per tick (µs)",
     "exit statuses",
 )
-
-
-@dataclass(frozen=True, kw_only=True)
-class LayerStats:
-    """The numbers of one scenario and layer.
-
-    Attributes
-    ----------
-    robot, spec, scenario, layer, planner : str
-        What the trials ran (``robot`` is ``unicycle`` or ``quad``).
-    within : bool
-        Whether they ran within the kind's assumptions.
-    planned : int
-        Trials the spec plans for the cell.
-    n, errors, successes, collisions, violations : int
-        Stored trials, those that raised, reached the goal, collided, entered a region.
-    success_low, success_high : float
-        Wilson 95 % interval of the success rate (over the trials that did not raise).
-    statuses : dict of str to int
-        Trials per exit status.
-    samples : dict of str to ndarray
-        ``clearance`` (min clearance - r, m, every trial that ran), ``time_to_goal`` (s),
-        ``path_ratio`` (successful trials), ``intervened`` (fraction of ticks),
-        ``compute_per_tick`` (s).
-    """
-
-    robot: str
-    spec: str
-    scenario: str
-    layer: str
-    planner: str
-    within: bool
-    planned: int
-    n: int
-    errors: int
-    successes: int
-    success_low: float
-    success_high: float
-    collisions: int
-    violations: int
-    statuses: dict[str, int]
-    samples: dict[str, F64] = field(default_factory=dict)
-
-    @property
-    def ran(self) -> int:
-        """Trials that did not raise."""
-        return self.n - self.errors
-
-    @property
-    def success_rate(self) -> float:
-        """Successes over the trials that ran (NaN if none)."""
-        return self.successes / self.ran if self.ran else math.nan
-
-    @property
-    def label(self) -> str:
-        """``scenario / layer`` (plus ``(outside)`` outside the assumptions)."""
-        base = f"{self.scenario} / {self.layer}"
-        return base if self.within else f"{base} (outside)"
 
 
 def _num(value: object) -> float:
@@ -227,7 +170,7 @@ def compare(
         }
         out.append(
             LayerStats(
-                robot="quad" if kind.startswith("quad") else "unicycle",
+                robot=robot_for_trial_kind(kind).name,
                 spec=name,
                 scenario=scenario,
                 layer=layer,
@@ -365,7 +308,7 @@ def write_comparison(db: str | Path, out: str | Path, *, figures: bool = True) -
         w.writerows(table_row(g) for g in groups)
     written.append(p)
     if figures:
-        from navstack.viz import compare as cviz  # plotting only here, at the edge
+        from navstack.viz import compare as cviz
 
         for name, fig in (
             ("success.png", cviz.success_by_layer(groups)),
@@ -380,11 +323,11 @@ def write_comparison(db: str | Path, out: str | Path, *, figures: bool = True) -
 def _run(path: str, db: str, workers: int | None, limit: int | None) -> None:
     """Run (or resume) one spec into ``db``; one line of what it did."""
     from navstack.experiments.backends import make_backend
-    from navstack.experiments.runner import run_spec
+    from navstack.experiments.runner import run_spec, worker_ready
     from navstack.experiments.spec import load_spec
 
     spec = load_spec(path)
-    with make_backend(workers, None) as backend:
+    with make_backend(workers, None, worker_ready) as backend:
         summary = run_spec(spec, db, backend, limit=limit)
     print(f"{spec.name}: ran {summary.ran}, {summary.skipped} already stored of {spec.total}")
 

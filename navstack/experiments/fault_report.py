@@ -14,74 +14,12 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
-from navstack.experiments.report import VIOLATION_TOLERANCE, wilson_interval
+from navstack.experiments.stats import VIOLATION_TOLERANCE, FaultStats, wilson_interval
 from navstack.sim.faults import FAULT_NAMES
 
 __all__ = ["FAULT_HEADER", "FaultStats", "fault_table", "row_faults", "summarize_faults"]
-
-
-@dataclass(frozen=True, kw_only=True)
-class FaultStats:
-    """One fault and size in one combination.
-
-    Attributes
-    ----------
-    spec, scenario, law, planner : str
-        What the trials ran.
-    fault : str
-        The fault's name (``"none"`` for the unfaulted trials; several joined by ``+``).
-    size : float
-        Its size (the first switch's value; 0 for ``"none"``).
-    label : str
-        The full label, e.g. ``"dropout=10"``.
-    n : int
-        Trials that ran (errors excluded).
-    errors : int
-        Trials that raised.
-    violations : int
-        Trials that entered the avoidance region (collisions included).
-    violation_low, violation_high : float
-        Wilson 95 % interval of the violation rate.
-    collisions : int
-        Trials that collided.
-    worst_clearance_minus_r : float
-        Smallest min clearance minus r, m (NaN if none).
-    successes : int
-        Trials that reached the goal.
-    success_low, success_high : float
-        Wilson 95 % interval of the success rate.
-    """
-
-    spec: str
-    scenario: str
-    law: str
-    planner: str
-    fault: str
-    size: float
-    label: str
-    n: int
-    errors: int
-    violations: int
-    violation_low: float
-    violation_high: float
-    collisions: int
-    worst_clearance_minus_r: float
-    successes: int
-    success_low: float
-    success_high: float
-
-    @property
-    def violation_rate(self) -> float:
-        """Violations over the trials that ran (NaN if none)."""
-        return self.violations / self.n if self.n else math.nan
-
-    @property
-    def success_rate(self) -> float:
-        """Successes over the trials that ran (NaN if none)."""
-        return self.successes / self.n if self.n else math.nan
 
 
 def row_faults(row: Mapping[str, Any]) -> dict[str, float] | None:

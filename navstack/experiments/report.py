@@ -26,118 +26,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import NavstackError
+from navstack.experiments.stats import VIOLATION_TOLERANCE, GroupStats, wilson_interval
 from navstack.experiments.store import ResultStore, export_csv, export_parquet, open_existing
-
-VIOLATION_TOLERANCE = 1e-3
-"""Clearance below ``r - tolerance`` counts as entering the avoidance region, m (the
-simulator's default ``violation_tolerance``)."""
-
-Z95 = 1.959963984540054
-"""The standard normal quantile of 0.975."""
-
-
-def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
-    """Wilson score interval of a binomial proportion (95 % by default).
-
-    Parameters
-    ----------
-    successes, n : int
-        Successes and trials (``0 <= successes <= n``).
-    z : float
-        Normal quantile of the confidence level.
-
-    Returns
-    -------
-    (float, float)
-        Lower and upper bounds; ``(nan, nan)`` when ``n == 0``.
-    """
-    if n == 0:
-        return math.nan, math.nan
-    if not 0 <= successes <= n:
-        raise ValueError(f"successes must be in [0, {n}], got {successes}")
-    p = successes / n
-    denom = 1.0 + z * z / n
-    centre = (p + z * z / (2 * n)) / denom
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
-    lo = 0.0 if successes == 0 else max(0.0, centre - half)
-    hi = 1.0 if successes == n else min(1.0, centre + half)
-    return lo, hi
-
-
-@dataclass(frozen=True, kw_only=True)
-class GroupStats:
-    """The numbers of one group of trials.
-
-    Attributes
-    ----------
-    spec, kind, scenario, law, planner : str
-        What the group ran.
-    within : bool
-        Whether its trials ran within the thesis's assumptions.
-    reasons : tuple of str
-        Distinct reasons its trials are outside them (empty when ``within``).
-    n : int
-        Trials (errors included).
-    errors : int
-        Trials that raised.
-    statuses : dict of str to int
-        Trials per exit status (``error`` included).
-    successes : int
-        Trials that reached the goal (status ``reached_goal``).
-    success_low, success_high : float
-        Wilson 95 % interval of the success rate over the trials that did not raise.
-    collisions : int
-        Trials with status ``collision``.
-    violations : int
-        Trials that entered an avoidance region (status ``avoidance_violation`` or
-        ``collision``, or min clearance minus r below -:data:`VIOLATION_TOLERANCE`).
-    worst_clearance_minus_r : float
-        Smallest min clearance minus r over the group, m (NaN if no trial has one).
-    worst_trial : int
-        Index of the trial with that clearance (-1 if none).
-    violating : tuple of dict
-        Index, seeds and clearance of every violating trial.
-    samples : dict of str to ndarray
-        Per-metric samples: ``min_clearance_minus_r`` (every trial that ran), ``time_to_goal``
-        and ``path_length`` (successful trials), ``switches``, ``planning_time`` (s),
-        ``compute_time_per_tick`` (s).
-    """
-
-    spec: str
-    kind: str
-    scenario: str
-    law: str
-    planner: str
-    within: bool
-    reasons: tuple[str, ...]
-    n: int
-    errors: int
-    statuses: dict[str, int]
-    successes: int
-    success_low: float
-    success_high: float
-    collisions: int
-    violations: int
-    worst_clearance_minus_r: float
-    worst_trial: int
-    violating: tuple[dict[str, Any], ...]
-    samples: dict[str, NDArray[np.float64]] = field(default_factory=dict)
-
-    @property
-    def ran(self) -> int:
-        """Trials that did not raise."""
-        return self.n - self.errors
-
-    @property
-    def success_rate(self) -> float:
-        """Successes over the trials that did not raise (NaN if none)."""
-        return self.successes / self.ran if self.ran else math.nan
-
-    @property
-    def label(self) -> str:
-        """``scenario / law / planner`` plus an ``(outside)`` mark."""
-        base = f"{self.scenario} / {self.law} / {self.planner}"
-        return base if self.within else f"{base} (outside)"
 
 
 def _floats(rows: Iterable[Mapping[str, Any]], key: str) -> NDArray[np.float64]:
@@ -609,7 +499,7 @@ def write_report(
     out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
     if figures and groups:
-        from navstack.viz import montecarlo as mcviz  # plotting only here, at the edge
+        from navstack.viz import montecarlo as mcviz
 
         figs = {
             "success.png": mcviz.success_figure(groups),

@@ -19,12 +19,19 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from navstack.experiments.backends import Backend
+from navstack.experiments.kinds import get_kind
 from navstack.experiments.params import Where
 from navstack.experiments.progress import Progress
 from navstack.experiments.seeding import trial_seeds
 from navstack.experiments.spec import Cell, MonteCarloSpec
 from navstack.experiments.store import ResultStore
-from navstack.experiments.trials import get_kind
+
+
+def worker_ready() -> int:
+    """A pool worker's warm-up (:class:`~navstack.experiments.backends.ProcessPoolBackend`):
+    unpickling it imports this module and the whole stack (OMPL, FCL, the robots); returns the
+    worker's process id."""
+    return os.getpid()
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -5,7 +5,7 @@ many trials each combination gets and what varies per trial::
 
     name: bug_trap_1000
     description: Bug Trap, random unplanned obstacles, disturbance within α
-    kind: unicycle_mission        # a name in navstack.experiments.trials.TRIAL_KINDS
+    kind: unicycle_mission        # a name in navstack.experiments.kinds.unicycle.TRIAL_KINDS
     master_seed: 2020
     trials: 1000                  # per combination of scenario x law x planner
     batch_size: 25                # trials per task sent to a worker
@@ -50,8 +50,9 @@ from typing import Any
 import yaml
 
 from navstack.experiments import params as P
+from navstack.experiments.kinds import TRIAL_KINDS, get_kind
+from navstack.experiments.kinds.base import NO_PLANNER
 from navstack.experiments.params import Where
-from navstack.experiments.trials import NO_PLANNER, TRIAL_KINDS, get_kind
 from navstack.planning.presets import PRESET_DIR
 from navstack.registry import unknown_name_message
 

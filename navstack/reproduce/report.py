@@ -68,19 +68,24 @@ def _write_run(
 
 
 def _overview(out: Path, result: ExperimentResult) -> list[Path]:
-    """All unicycle runs on one map in one figure (thesis Fig 3.1 style)."""
+    """All runs of one robot on one map in one figure (thesis Fig 3.1 style), when the robot
+    draws a ``comparison.png`` of several runs."""
     from navstack.mission import MissionResult
-    from navstack.sim.result import SimResult
-    from navstack.viz import comparison_figure
+    from navstack.robots.registry import get_robot
 
-    sims: dict[str, SimResult] = {}
+    sims: dict[str, Any] = {}
+    robots = set()
     for label, run in result.runs.items():
-        if not isinstance(run.result, MissionResult) or not isinstance(run.result.sim, SimResult):
+        if not isinstance(run.result, MissionResult) or run.result.sim is None:
             return []
         sims[label] = run.result.sim
-    if len(sims) < 2 or result.spec.map is None:
+        robots.add(run.result.robot)
+    if len(sims) < 2 or result.spec.map is None or len(robots) != 1:
         return []
-    fig = comparison_figure(load_map(result.spec.map), sims)
+    figs = get_robot(robots.pop()).run_figures(load_map(result.spec.map), sims)
+    fig = figs.get("comparison.png")
+    if fig is None:
+        return []
     p = out / "runs.png"
     fig.savefig(p, dpi=120, bbox_inches="tight")
     return [p]

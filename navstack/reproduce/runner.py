@@ -109,9 +109,9 @@ def run_unicycle_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
     """A unicycle run: plan-and-execute (``planner: NAME``) or the controller alone (``none``)."""
     from navstack.mission import run_mission
     from navstack.planning import load_preset
-    from navstack.scenario import RunSpec
+    from navstack.robots.unicycle.scenario import RunSpec
     from navstack.sequencing import SequencerConfig
-    from navstack.sim.simulate import SimConfig
+    from navstack.sim.loop import SimConfig
 
     assert spec.map is not None
     s = run.settings
@@ -170,9 +170,9 @@ def run_quad_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
     ``planner: NAME`` plans over the static obstacles and flies the waypoints; the default
     ``none`` flies at the scenario's goal or follows its moving target, as in the thesis.
     """
-    from navstack.mission import run_quad_mission
+    from navstack.mission import run_mission
     from navstack.planning import load_preset
-    from navstack.quad_scenario import scenario
+    from navstack.robots.quad.scenario import scenario
 
     s = run.settings
     overrides: dict[str, object] = {"seed": _int(s, "seed", 0)}
@@ -185,7 +185,7 @@ def run_quad_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
     if spec.map is not None:
         map_spec = load_map(spec.map)
     planner = _str(s, "planner", "none")
-    mission = run_quad_mission(
+    mission = run_mission(
         map_spec,
         quad_run,
         load_preset(planner) if planner != "none" else None,

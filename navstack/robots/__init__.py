@@ -1,42 +1,11 @@
-"""Robot models.
+"""Robots: one package per robot (``unicycle/``, ``quad/``) behind one registry.
 
-Contract: a robot is a pure function of state in, state out:
-``robot.step(state, command, dt, disturbance) -> state``. It clamps the command to its own
-velocity limits, adds the given disturbance realisation and integrates exactly over ``dt``.
-Disturbance realisations are drawn by the caller (:meth:`Disturbance.sample`) from an explicit
-``numpy.random.Generator``.
+Contract: :data:`ROBOTS` maps a robot's name to its :class:`~navstack.robots.base.RobotKind`
+(which map dimensions it takes, its layers, how it builds a run spec, runs, checks its
+assumptions and writes its outputs). Everything that is one robot's lives in its package.
 """
 
-from navstack.robots.quad_plant import DesiredTranslational, PlantState, RigidBodyPlant
-from navstack.robots.quad_rigid import QuadParams
-from navstack.robots.quad_translational import (
-    InputDisturbance,
-    TranslationalConfig,
-    TranslationalModel,
-    TranslationalState,
-)
-from navstack.robots.unicycle import (
-    Disturbance,
-    Unicycle,
-    UnicycleCommand,
-    UnicycleConfig,
-    UnicycleState,
-    se2_step,
-)
+from navstack.robots.base import RobotKind
+from navstack.robots.registry import ROBOTS, get_robot, robot_for_map
 
-__all__ = [
-    "DesiredTranslational",
-    "Disturbance",
-    "InputDisturbance",
-    "PlantState",
-    "QuadParams",
-    "RigidBodyPlant",
-    "TranslationalConfig",
-    "TranslationalModel",
-    "TranslationalState",
-    "Unicycle",
-    "UnicycleCommand",
-    "UnicycleConfig",
-    "UnicycleState",
-    "se2_step",
-]
+__all__ = ["ROBOTS", "RobotKind", "get_robot", "robot_for_map"]

@@ -64,7 +64,8 @@ def next_index(
 class WaypointSequencer:
     """Hands out the waypoints of a path as the shared controller's goal, one at a time.
 
-    A goal source for :func:`~navstack.sim.simulate` (it also reports ``progress``, which the
+    A goal source for the closed loop (:class:`~navstack.sim.loop.Simulation`) (it also reports
+    ``progress``, which the
     simulation records as ``goal_index`` every tick). Its one piece of memory, the current
     index, only moves forward; build a new sequencer for every run.
 

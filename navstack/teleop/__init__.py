@@ -7,7 +7,7 @@ the first key the robot holds its start position. The run has no destination: it
 time limit (``ExitStatus.ENDED``) or when the operator quits. Keys come either from a live
 matplotlib window (:mod:`navstack.teleop.window`, arrow keys, 'q' to quit) or from a timed key
 script replayed headless (:mod:`navstack.teleop.keys`); both drive the same
-:class:`~navstack.sim.simulate.Simulation` stepper (:mod:`navstack.teleop.session`).
+:class:`~navstack.sim.loop.Simulation` stepper (:mod:`navstack.teleop.session`).
 """
 
 from navstack.teleop.goal import REACH, KeyState, TeleopGoal

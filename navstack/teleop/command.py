@@ -14,8 +14,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-from navstack.control.laws import LAWS
-from navstack.sim.result import SimResult
+from navstack.robots.unicycle.laws import LAWS
+from navstack.robots.unicycle.result import SimResult
 from navstack.teleop.keys import KeyScript, format_key_script, load_key_script
 from navstack.teleop.session import run_script, teleop_run_spec
 from navstack.world.mapfile import load_map
@@ -218,7 +218,7 @@ def write_teleop(
         p.write_text(format_key_script(script.presses, script.end))
         written.append(p)
     if figures and result.ticks > 0:
-        from navstack import viz  # plotting only here, at the edge
+        from navstack.robots.unicycle import figures as viz  # plotting only here, at the edge
         from navstack.viz.teleop import teleop_components_figure, teleop_path_figure
 
         runs = {"teleop": result}

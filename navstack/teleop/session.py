@@ -12,11 +12,13 @@ from dataclasses import replace
 import numpy as np
 
 from navstack.errors import ConfigError
-from navstack.robots.unicycle import Unicycle, UnicycleState
-from navstack.scenario import RunSpec, build_controller, thesis_disturbance
+from navstack.robots.unicycle.kind import UnicycleKind
+from navstack.robots.unicycle.loop import unicycle_simulation
+from navstack.robots.unicycle.model import Unicycle, UnicycleState
+from navstack.robots.unicycle.result import SimResult
+from navstack.robots.unicycle.scenario import RunSpec, build_controller, thesis_disturbance
 from navstack.sensors.range_sensor import RangeSensor, RangeSensorConfig
-from navstack.sim.result import SimResult
-from navstack.sim.simulate import SimConfig, Simulation
+from navstack.sim.loop import SimConfig, Simulation
 from navstack.teleop.goal import DirectionSource, TeleopGoal
 from navstack.teleop.keys import KeyScript
 from navstack.world.fcl_world import World
@@ -47,7 +49,9 @@ def teleop_run_spec(*, law: str = "saturation", seed: int = 0, duration: float =
     )
 
 
-def teleop_simulation(spec: MapSpec, run: RunSpec, direction_at: DirectionSource) -> Simulation:
+def teleop_simulation(
+    spec: MapSpec, run: RunSpec, direction_at: DirectionSource
+) -> Simulation[UnicycleState, SimResult]:
     """A stepper for a tele-operated unicycle on a 2-D map.
 
     Parameters
@@ -71,10 +75,10 @@ def teleop_simulation(spec: MapSpec, run: RunSpec, direction_at: DirectionSource
     ConfigError
         If the map is not 2-D.
     """
-    if spec.dim != 2:
+    if spec.dim not in UnicycleKind.dims:  # tele-operation drives the unicycle
         raise ConfigError(f"map {spec.name!r} is {spec.dim}-D; tele-operation needs a 2-D map")
     start = (float(spec.start[0]), float(spec.start[1]))
-    return Simulation(
+    return unicycle_simulation(
         world=World.from_map(spec, include_unplanned=True),
         robot=Unicycle(run.robot),
         controller=build_controller(spec, run),

@@ -30,9 +30,12 @@ from matplotlib.backend_bases import Event, KeyEvent
 from matplotlib.figure import Figure
 
 from navstack.errors import ConfigError
-from navstack.scenario import RunSpec
-from navstack.sim.result import ExitStatus, SimResult
-from navstack.sim.simulate import Simulation
+from navstack.robots.unicycle.loop import UnicycleLoop
+from navstack.robots.unicycle.model import UnicycleState
+from navstack.robots.unicycle.result import SimResult
+from navstack.robots.unicycle.scenario import RunSpec
+from navstack.sim.loop import Simulation
+from navstack.sim.status import ExitStatus
 from navstack.teleop.goal import KeyState
 from navstack.teleop.keys import KeyPress, KeyScript
 from navstack.teleop.session import teleop_simulation
@@ -97,7 +100,7 @@ class TeleopWindow:
         self,
         fig: Figure,
         spec: MapSpec,
-        sim: Simulation,
+        sim: Simulation[UnicycleState, SimResult],
         keys: KeyState,
         *,
         clock: Callable[[], float] = time.monotonic,
@@ -249,8 +252,10 @@ class TeleopWindow:
         a["reference"].set_data([gx], [gy])
         a["safe_vector"].set_data([s.x, gx], [s.y, gy])
         a["trail"].set_data(self._trail_x, self._trail_y)
-        c = self.sim.world.clearance((s.x, s.y))
-        margin = f"{c.distance - self.sim.controller.config.radius:+.3f} m" if c else "inf"
+        part = self.sim.robot
+        assert isinstance(part, UnicycleLoop)
+        c = part.world.clearance((s.x, s.y))
+        margin = f"{c.distance - part.radius:+.3f} m" if c else "inf"
         state = "running"
         if self.finished:
             state = self.sim.result().status.value.replace("_", " ")

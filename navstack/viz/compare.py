@@ -12,7 +12,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from navstack.experiments.compare import LayerStats
+from navstack.experiments.stats import LayerStats
 
 LAYER_COLORS = {"shared": "tab:blue", "apf": "tab:orange", "dwa": "tab:green", "cbf": "tab:purple"}
 

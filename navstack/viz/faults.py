@@ -16,7 +16,7 @@ from collections.abc import Sequence
 
 from matplotlib.figure import Figure
 
-from navstack.experiments.fault_report import FaultStats
+from navstack.experiments.stats import FaultStats
 
 UNITS = {
     "dropout": "ticks lost per dropout",

@@ -18,9 +18,7 @@ from matplotlib.lines import Line2D
 
 from navstack.errors import ConfigError
 from navstack.planning.types import PlanResult
-from navstack.sim.result import SimResult
-from navstack.viz.map_artist import draw_map
-from navstack.viz.unicycle import (
+from navstack.robots.unicycle.figures import (
     PATH_COLORS,
     draw_run_path,
     map_legend_handles,
@@ -29,6 +27,8 @@ from navstack.viz.unicycle import (
     shade_unsafe,
     unsafe_handle,
 )
+from navstack.robots.unicycle.result import SimResult
+from navstack.viz.map_artist import draw_map
 from navstack.world.spec import MapSpec
 
 TREE_COLOR = "0.8"

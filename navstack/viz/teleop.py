@@ -21,10 +21,10 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from navstack.errors import ConfigError
-from navstack.sim.result import SimResult
+from navstack.robots.unicycle.figures import AVOIDANCE_COLOR, outcome_text
+from navstack.robots.unicycle.result import SimResult
 from navstack.viz.map_artist import ASTERISK, GOAL_COLOR, draw_map
 from navstack.viz.planning import components_figure
-from navstack.viz.unicycle import AVOIDANCE_COLOR, outcome_text
 from navstack.world.spec import MapSpec
 
 PATH_COLOR = "tab:blue"

@@ -1,0 +1,198 @@
+"""What one Monte Carlo trial is: the :class:`TrialKind` contract, and what every kind shares.
+
+Contract of a kind (a :class:`TrialKind`, registered in
+:data:`navstack.experiments.kinds.TRIAL_KINDS` through its robot's kind):
+
+- ``params`` names the keys the spec's ``params:`` mapping may hold (with a one-line
+  description each); ``check(params, where)`` validates them and returns them with the
+  defaults filled in (JSON-ready: numbers, strings, bools, lists, mappings), raising
+  :class:`~navstack.errors.ConfigError` through ``where.fail`` (``file: field: message``).
+- ``prepare(scenario, law, planner, params, where)`` runs once per combination in the parent
+  process when the spec is loaded: it loads the map, checks the law and planner names
+  (did-you-mean through the registries) and returns a picklable *context* (e.g. the
+  :class:`~navstack.world.MapSpec` and the :class:`~navstack.planning.PlannerConfig`) that
+  is shipped to the workers, so remote workers need no files. ``fingerprint(context)``
+  returns JSON-ready data that identifies it (it goes into the spec hash).
+- ``sample(params, context, rng)`` draws the trial's realised parameters from ``rng`` (a
+  ``numpy.random.Generator`` seeded from the trial's seed) and returns them as a JSON-ready
+  dict: everything needed to re-run the trial (placements, start, goal, bounds...).
+- ``run(realised, context, seeds)`` runs the trial and returns a flat metrics dict of
+  scalars that includes ``"status"`` (the exit status); ``seeds`` (a
+  :class:`~navstack.experiments.seeding.TrialSeeds`) seeds the simulation and the planner.
+  It may raise: the runner records the error text and goes on.
+- ``assumptions(realised)`` returns ``""`` when the trial is within the thesis's
+  assumptions, else a short reason (e.g. ``"disturbance bound 0.05 > α = 0.03"``); reports
+  keep such trials in their own rows.
+
+The runner measures the compute time around ``run`` and divides by ``metrics["ticks"]``
+when there is one. Functions must be top-level (picklable) and must not depend on state
+outside their arguments. To add a kind, write a factory returning a :class:`TrialKind`
+and register it with ``@TRIAL_KINDS.register("name")`` in a module imported at the end of
+this one (workers resolve kinds by name after importing this module).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from navstack.experiments import params as P
+from navstack.experiments.params import Where
+from navstack.experiments.seeding import TrialSeeds
+from navstack.world.fcl_world import World
+from navstack.world.motion import ConstantVelocity, Motion
+from navstack.world.spec import MapSpec
+
+NO_PLANNER = "none"
+"""Planner name that runs the controller alone, fed the final goal (``use_planner: false``)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class TrialKind:
+    """One kind of trial (see the module docstring for the contract)."""
+
+    name: str
+    params: Mapping[str, str]
+    check: Callable[[Mapping[str, Any], Where], dict[str, Any]]
+    prepare: Callable[[str, str, str, Mapping[str, Any], Where], Any]
+    fingerprint: Callable[[Any], object]
+    sample: Callable[[Mapping[str, Any], Any, np.random.Generator], dict[str, Any]]
+    run: Callable[[Mapping[str, Any], Any, TrialSeeds], dict[str, Any]]
+    assumptions: Callable[[Mapping[str, Any]], str]
+
+
+_UNPLANNED_KEYS = ("placement", "count", "radius", "margin", "gap", "attempts", "speed", "heading")
+
+
+def check_unplanned(
+    value: object, where: Where, *, count: float = 5, radius: float = 0.6
+) -> object:
+    """The ``unplanned`` parameter: ``map``, ``none`` or a random placement (``count`` and
+    ``radius`` are the placement's defaults)."""
+    if isinstance(value, str):
+        if value not in ("map", "none"):
+            where.fail(f"expected map, none or a random placement, got {value!r}")
+        return value
+    data = P.mapping(value, where)
+    P.check_keys(data, _UNPLANNED_KEYS, where)
+    if data.get("placement") != "random":
+        where.key("placement").fail(f"expected random, got {data.get('placement')!r}")
+    out: dict[str, Any] = {"placement": "random", "margin": 0.5, "gap": 0.1, "attempts": 2000}
+    out.update(data)
+    out["count"] = P.check_number_param(out.get("count", count), where.key("count"), minimum=0)
+    lo, hi = P.number_range(out["count"])
+    if lo != math.floor(lo) or hi != math.floor(hi):
+        where.key("count").fail("expected whole numbers")
+    out["radius"] = P.check_number_param(out.get("radius", radius), where.key("radius"), minimum=0)
+    if P.number_range(out["radius"])[0] <= 0:
+        where.key("radius").fail("expected radii > 0")
+    out["margin"] = P.number(out["margin"], where.key("margin"), minimum=0.0)
+    out["gap"] = P.number(out["gap"], where.key("gap"), minimum=0.0)
+    out["attempts"] = P.whole(out["attempts"], where.key("attempts"), minimum=1)
+    if "speed" in out:  # moving obstacles: constant velocity, m/s
+        out["speed"] = P.check_number_param(out["speed"], where.key("speed"), minimum=0)
+        out.setdefault("heading", "random")
+        if out["heading"] not in ("random", "crossing"):
+            where.key("heading").fail(f"expected random or crossing, got {out['heading']!r}")
+    elif "heading" in out:
+        where.key("heading").fail("a heading needs a speed")
+    return out
+
+
+def moving_count(unplanned: object, spec: MapSpec) -> dict[str, int]:
+    """``{"moving": n}`` when ``n > 0`` of a trial's obstacles move (the map's own motions
+    with ``unplanned: map``, else the placed obstacles with a velocity), else ``{}`` (realised
+    parameters without moving obstacles stay as they were)."""
+    n = len(spec.motion) if unplanned == "map" else len(placed_motion(unplanned))
+    return {"moving": n} if n else {}
+
+
+def place_unplanned(
+    cfg: Mapping[str, Any],
+    spec: MapSpec,
+    static: World,
+    start: tuple[float, ...],
+    goal: tuple[float, ...],
+    rng: np.random.Generator,
+) -> list[dict[str, Any]]:
+    """Circles placed uniformly at random: inside the bounds, ``gap`` m clear of the static
+    obstacles and of each other, and more than ``r + margin`` from the start and the goal
+    (at ``t = 0``). With a ``speed`` each also gets a constant ``velocity`` (horizontal in
+    3-D), heading uniformly at random or, with ``heading: crossing``, perpendicular to the
+    start-goal line either way (the draws follow each placement; without a speed none are
+    made, so existing studies draw the same obstacles)."""
+    count = round(P.draw_number(cfg["count"], rng))
+    r, margin, gap = spec.robot_radius, float(cfg["margin"]), float(cfg["gap"])
+    low, high = np.asarray(spec.bounds_low), np.asarray(spec.bounds_high)
+    placed: list[dict[str, Any]] = []
+    for k in range(count):
+        rad = P.draw_number(cfg["radius"], rng)
+        for _ in range(int(cfg["attempts"])):
+            c = tuple(float(v) for v in rng.uniform(low + rad, high - rad))
+            if (
+                math.dist(c, start) > rad + r + margin
+                and math.dist(c, goal) > rad + r + margin
+                and all(math.dist(c, o["center"]) > rad + o["radius"] + gap for o in placed)
+                and static.is_valid(c, rad + gap)
+            ):
+                placed.append({"id": f"random-{k}", "center": list(c), "radius": rad})
+                if "speed" in cfg:
+                    placed[-1]["velocity"] = random_velocity(cfg, start, goal, len(c), rng)
+                break
+        else:
+            raise ValueError(
+                f"could not place unplanned obstacle {k} (radius {rad:g} m) "
+                f"in {cfg['attempts']} attempts"
+            )
+    return placed
+
+
+def random_velocity(
+    cfg: Mapping[str, Any],
+    start: tuple[float, ...],
+    goal: tuple[float, ...],
+    dim: int,
+    rng: np.random.Generator,
+) -> list[float]:
+    """A velocity of drawn speed: random horizontal heading, or across the start-goal line."""
+    speed = P.draw_number(cfg["speed"], rng)
+    if cfg["heading"] == "crossing":
+        dx, dy = goal[0] - start[0], goal[1] - start[1]
+        n = math.hypot(dx, dy) or 1.0
+        sign = 1.0 if rng.uniform() < 0.5 else -1.0
+        ux, uy = -sign * dy / n, sign * dx / n
+    else:
+        a = float(rng.uniform(-math.pi, math.pi))
+        ux, uy = math.cos(a), math.sin(a)
+    return [speed * ux, speed * uy] + [0.0] * (dim - 2)
+
+
+def placed_motion(placed: object) -> dict[str, Motion]:
+    """Constant-velocity motions of randomly placed obstacles that have a non-zero one."""
+    if not isinstance(placed, list):
+        return {}
+    return {
+        str(o["id"]): ConstantVelocity(velocity=tuple(float(x) for x in o["velocity"]))
+        for o in placed
+        if any(float(x) != 0.0 for x in o.get("velocity", ()))
+    }
+
+
+def map_fingerprint(spec: MapSpec) -> dict[str, Any]:
+    """A map as JSON-ready data for a spec hash: without its source path, and without an empty
+    ``motion`` (a map without moving obstacles keeps the hash it had before motions existed)."""
+    m = asdict(spec)
+    m.pop("source", None)
+    if not m.get("motion"):
+        m.pop("motion", None)
+    return m
+
+
+def moving_reason(realised: Mapping[str, Any]) -> list[str]:
+    """The static-obstacle assumption (both robots' item 5 / 8), broken by moving obstacles."""
+    n = realised.get("moving", 0) or len(placed_motion(realised.get("unplanned")))
+    return [f"moving obstacles: {n} (the proof covers static obstacles)"] if n else []

@@ -1,0 +1,266 @@
+"""The ``quad_mission`` trial kind: the quad-rotor's shared controller on a 3-D map.
+
+Registered in :data:`navstack.experiments.kinds.TRIAL_KINDS` through the quad-rotor's robot kind
+(the contract is :mod:`navstack.experiments.kinds.base`). A scenario is a 3-D map file; when the
+map's name is one of :data:`navstack.robots.quad.scenario.QUAD_SCENARIOS` (``fig6_1``, ``fig6_3``,
+``fig6_6``, ``fig6_7``), the thesis's run for it (limits preset, plant, moving target, duration) is
+the starting point. The only law is ``chapter5`` (the tracking law (5.14)/(5.21) with the avoidance
+law (5.9)); planners are presets or ``none`` (fly at the goal or follow the target).
+
+A trial is outside the assumptions when a random sphere lies closer than 2r to another
+obstacle surface, touching and overlapping included (see :func:`_assumptions`); reports keep
+those trials in their own rows.
+
+The avoidance layer is the combination's (the spec's ``layers:``, names in
+:data:`navstack.robots.quad.scenario.QUAD_LAYERS`; default the chapter-5 shared controller).
+
+Varies per trial: the disturbance realisation within α (simulation seed), OMPL's seed, and the
+unplanned spheres (the map's, none, or placed at random: inside the bounds, clear of the static
+obstacles and of each other, and more than ``r + margin`` from the start and the goal).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, replace
+from typing import Any
+
+import numpy as np
+
+from navstack.errors import NavstackError
+from navstack.experiments import params as P
+from navstack.experiments.fault_params import check_faults, realised_faults
+from navstack.experiments.kinds.base import (
+    NO_PLANNER,
+    TrialKind,
+    check_unplanned,
+    map_fingerprint,
+    moving_count,
+    moving_reason,
+    place_unplanned,
+    placed_motion,
+)
+from navstack.experiments.params import Where
+from navstack.experiments.seeding import TrialSeeds
+from navstack.planning import PlannerConfig, load_preset
+from navstack.registry import unknown_name_message
+from navstack.robots.quad.assumptions import QuadAssumptions
+from navstack.robots.quad.scenario import QUAD_LAYERS, QUAD_PRESETS, QUAD_SCENARIOS, QuadRunSpec
+from navstack.robots.registry import get_robot
+from navstack.sim.faults import FaultConfig, faults_from_mapping
+from navstack.world.fcl_world import World
+from navstack.world.mapfile import load_map
+from navstack.world.shapes import Sphere
+from navstack.world.spec import MapSpec
+
+QUAD_LAW = "chapter5"
+
+_PARAMS: dict[str, str] = {
+    "plant": "translational or rigid (default: the thesis scenario's, else translational)",
+    "preset": "limits preset, thesis_sim or qdrone (default: the scenario's)",
+    "disturbance": "uniform, constant or none: how δ is drawn within α (default uniform)",
+    "duration": "time limit, s (default: the scenario's)",
+    "acceptance_radius": "waypoint acceptance radius, m (default 1)",
+    "unplanned": "map, none, or {placement: random, count, radius, margin, gap, speed, heading}",
+    "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (default none)",
+}
+
+
+def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
+    P.check_keys(params, _PARAMS, where)
+    out: dict[str, Any] = {"disturbance": "uniform", "acceptance_radius": 1.0, "unplanned": "map"}
+    out.update(params)
+    if "plant" in out and out["plant"] not in ("translational", "rigid"):
+        where.key("plant").fail(f"expected translational or rigid, got {out['plant']!r}")
+    if "preset" in out and out["preset"] not in QUAD_PRESETS:
+        names = QUAD_PRESETS.names()
+        where.key("preset").fail(
+            f"unknown preset {out['preset']!r}{P.did_you_mean(str(out['preset']), names)}"
+        )
+    if out["disturbance"] not in ("uniform", "constant", "none"):
+        where.key("disturbance").fail(
+            f"expected uniform, constant or none, got {out['disturbance']!r}"
+        )
+    for key in ("duration", "acceptance_radius"):
+        if key in out:
+            v = P.number(out[key], where.key(key))
+            if v <= 0:
+                where.key(key).fail(f"expected a positive number, got {v:g}")
+            out[key] = v
+    out["unplanned"] = check_unplanned(
+        out["unplanned"], where.key("unplanned"), count=3, radius=0.2
+    )
+    if "faults" in out:
+        plant = out.get("plant", "translational")
+        check_faults(out["faults"], where.key("faults"), lambda f: _check_quad_faults(f, plant))
+    return out
+
+
+def _check_quad_faults(faults: FaultConfig, plant: str) -> None:
+    """What a quad run spec rejects (``accel`` with the rigid body)."""
+    replace(QuadRunSpec(), plant="rigid" if plant == "rigid" else "translational", faults=faults)
+
+
+@dataclass(frozen=True, kw_only=True)
+class QuadContext:
+    """What a quad trial needs besides its parameters: the map, the run, the planner."""
+
+    map: MapSpec
+    run: QuadRunSpec
+    planner: PlannerConfig | None
+
+
+def _prepare(
+    scenario: str, law: str, planner: str, params: Mapping[str, Any], where: Where
+) -> QuadContext:
+    try:
+        spec = load_map(scenario)
+    except NavstackError as err:
+        where.key("scenarios").fail(str(err))
+    if spec.dim not in get_robot("quad").dims:
+        where.key("scenarios").fail(f"{scenario} is {spec.dim}-D; quad_mission needs 3-D")
+    if law != QUAD_LAW:
+        where.key("laws").fail(f"the quad-rotor has one law, {QUAD_LAW!r}; got {law!r}")
+    run = QUAD_SCENARIOS.get(spec.name)().run if spec.name in QUAD_SCENARIOS else QuadRunSpec()
+    changes = {k: params[k] for k in ("plant", "preset", "duration") if k in params}
+    layer = str(params.get("layer", "shared"))
+    if layer not in QUAD_LAYERS:
+        where.key("layers").fail(
+            unknown_name_message("quad avoidance layer", layer, QUAD_LAYERS.names())
+        )
+    run = replace(run, disturbance=params["disturbance"], layer=layer, **changes)
+    config: PlannerConfig | None = None
+    if planner != NO_PLANNER:
+        if run.target is not None:
+            where.key("planners").fail(f"{spec.name} follows a moving target: use planner none")
+        try:
+            config = load_preset(planner)
+        except NavstackError as err:
+            where.key("planners").fail(str(err))
+    return QuadContext(map=spec, run=run, planner=config)
+
+
+def _fingerprint(context: QuadContext) -> object:
+    run = asdict(context.run)
+    if run.get("layer") == "shared":  # specs from before the layer field keep their hashes
+        run.pop("layer")
+    if not context.run.faults.as_dict():  # likewise specs from before the faults field
+        run.pop("faults", None)
+    return {
+        "map": map_fingerprint(context.map),
+        "run": {k: (list(v) if isinstance(v, tuple) else v) for k, v in run.items()},
+        "planner": None if context.planner is None else asdict(context.planner),
+    }
+
+
+def _sample(
+    params: Mapping[str, Any], context: QuadContext, rng: np.random.Generator
+) -> dict[str, Any]:
+    out: dict[str, Any] = {
+        "acceptance_radius": params["acceptance_radius"],
+        "layer": context.run.layer,
+    }
+    if "faults" in params:
+        out["dt"] = context.run.dt  # names the period fault in assumptions()
+    u = params["unplanned"]
+    if u == "map" or u == "none":
+        out["unplanned"] = u
+        out.update(moving_count(u, context.map))
+        out.update(realised_faults(params, rng))
+        return out
+    spec = context.map
+    static = World.from_map(spec, include_unplanned=False)
+    # the unicycle kind's placement works in any dimension (spheres here, circles there)
+    placed = place_unplanned(u, spec, static, spec.start, spec.goal, rng)
+    out["unplanned"] = placed
+    out["min_gap"] = _min_gap(static, placed)
+    out["robot_radius"] = spec.robot_radius
+    out.update(moving_count(placed, spec))
+    out.update(realised_faults(params, rng))  # drawn last: the other draws stay the same
+    return out
+
+
+def _min_gap(static: World, placed: list[dict[str, Any]]) -> float:
+    """Smallest surface-to-surface distance from a placed sphere to any other obstacle, m."""
+    gap = math.inf
+    for i, o in enumerate(placed):
+        c = static.clearance(tuple(o["center"]))
+        if c is not None:
+            gap = min(gap, c.distance - o["radius"])
+        for o2 in placed[i + 1 :]:
+            gap = min(gap, math.dist(o["center"], o2["center"]) - o["radius"] - o2["radius"])
+    return gap
+
+
+def _run(realised: Mapping[str, Any], context: QuadContext, seeds: TrialSeeds) -> dict[str, Any]:
+    from navstack.mission import run_mission
+    from navstack.sequencing import SequencerConfig
+
+    spec = context.map
+    u = realised["unplanned"]
+    if u != "map":
+        spheres = (
+            ()
+            if u == "none"
+            else tuple(
+                Sphere(id=o["id"], center=tuple(o["center"]), radius=float(o["radius"])) for o in u
+            )
+        )
+        spec = replace(spec, unplanned=spheres, motion=placed_motion(u))
+    faults = faults_from_mapping(realised.get("faults", {}))
+    mission = run_mission(
+        spec,
+        replace(context.run, seed=seeds.sim, faults=faults),
+        context.planner,
+        use_planner=context.planner is not None,
+        planner_seed=seeds.planner,
+        sequencer=SequencerConfig(acceptance_radius=float(realised["acceptance_radius"])),
+    )
+    metrics = {**mission.metrics(), "layer": context.run.layer}
+    return {
+        k: v for k, v in metrics.items() if isinstance(v, int | float | str | bool) or v is None
+    }
+
+
+def _assumptions(realised: Mapping[str, Any]) -> str:
+    """Outside the assumptions when a random sphere is closer than ``spacing_factor * r`` (2r)
+    to another obstacle, touching or overlapping it included
+    (:class:`~navstack.robots.quad.assumptions.QuadAssumptions`, item 6).
+
+    δ is always drawn within the preset's α and the limits are the thesis's, so the one
+    assumption a trial can break is spacing. With the thesis's law (5.9) alone, which brakes
+    away from the single worst point p_n, 2r was not enough: ``quad_field_1000`` had 7
+    violations in 1,000 trials (worst -3.5 cm), each between a wall and a sphere 0.53-0.59 m
+    apart. The multi-obstacle avoidance command (:func:`~navstack.robots.quad.laws.
+    shared_avoidance_command`, the default) had none in the same trials (see the project's
+    Monte Carlo README). The claim is measured, not assumed, so every trial is reported.
+    """
+    gap, r = realised.get("min_gap"), realised.get("robot_radius")
+    out = []
+    if (
+        isinstance(gap, float)
+        and isinstance(r, float)
+        and math.isfinite(gap)
+        and gap < QuadAssumptions().spacing_factor * r - 1e-9
+    ):
+        k = QuadAssumptions().spacing_factor
+        out.append(f"obstacles {gap:.3f} m apart < {k:g}r = {k * r:g} m")
+    faults = faults_from_mapping(realised.get("faults", {}))
+    out += faults.reasons(float(realised.get("dt", 0.01)))
+    out += moving_reason(realised)
+    return "; ".join(out)
+
+
+def quad_mission() -> TrialKind:
+    """The quad-rotor on a 3-D map (see the module docstring)."""
+    return TrialKind(
+        name="quad_mission",
+        params=_PARAMS,
+        check=_check,
+        prepare=_prepare,
+        fingerprint=_fingerprint,
+        sample=_sample,
+        run=_run,
+        assumptions=_assumptions,
+    )

@@ -1,0 +1,95 @@
+"""The robot protocol: what a robot kind tells the rest of the stack.
+
+A robot kind is one object per robot (registered by name in :data:`navstack.robots.ROBOTS`).
+The CLI, the plan-and-execute mission, the Monte Carlo trial kinds, the experiment runner and
+the output writers dispatch through it; nothing outside a robot's package tests for a robot
+type, a name prefix or a map dimension.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Protocol
+
+if TYPE_CHECKING:
+    from navstack.planning.types import PlanResult
+    from navstack.sim.loop import GoalSource, RunResult
+    from navstack.world.spec import MapSpec
+
+
+class RobotKind(Protocol):
+    """One robot, as the stack sees it.
+
+    Attributes
+    ----------
+    name : str
+        Registry name (``"unicycle"``, ``"quad"``).
+    description : str
+        One line for ``--help`` and listings.
+    dims : tuple of int
+        The map dimensions it drives in (2 for the unicycle, 3 for the quad-rotor).
+    trial_kind : str
+        Name of its Monte Carlo trial kind (:mod:`navstack.experiments.kinds`).
+    metric_columns : tuple of str
+        The metric names of its ``metrics.csv``, in order.
+    """
+
+    name: str
+    description: str
+    dims: tuple[int, ...]
+    trial_kind: str
+    metric_columns: tuple[str, ...]
+
+    def layer_names(self) -> list[str]:
+        """Its avoidance layers by registry name (``"shared"`` first)."""
+        ...
+
+    def law_names(self) -> list[str]:
+        """Its tracking laws by name (the CLI's ``--law`` choices)."""
+        ...
+
+    def run_spec(self, spec: MapSpec, options: Mapping[str, Any]) -> Any:
+        """Its run spec for ``spec`` from CLI-style options (``vars(args)``; missing keys take
+        the robot's defaults; ``law`` picks one law)."""
+        ...
+
+    def suggested_duration(self, run: Any, plan: PlanResult | None) -> Any:
+        """``run`` with its time limit lengthened for a long plan, or ``run`` unchanged."""
+        ...
+
+    def simulate(self, spec: MapSpec, run: Any, goal: GoalSource | None = None) -> RunResult:
+        """Run it on ``spec`` in the one closed loop, toward ``goal`` (default: the map's goal
+        or the run's own target)."""
+        ...
+
+    def check_assumptions(self, spec: MapSpec, run: Any) -> list[str]:
+        """Every stated assumption of its safety claim that ``run`` on ``spec`` falls outside
+        (one short line each; empty when inside)."""
+        ...
+
+    def label(self, run: Any) -> str:
+        """A short label of a run for summary lines (the law, the layer, the plant)."""
+        ...
+
+    def header(self, spec: MapSpec, run: Any) -> str:
+        """The first line ``navstack run`` prints about a run."""
+        ...
+
+    def run_figures(self, spec: MapSpec, results: Mapping[str, Any]) -> dict[str, Any]:
+        """Its figures of several runs by label (file name -> matplotlib figure)."""
+        ...
+
+    def plan_figures(self, spec: MapSpec, plan: PlanResult) -> dict[str, Any]:
+        """Its figures of a plan alone (``navstack plan``)."""
+        ...
+
+    def mission_figures(
+        self, spec: MapSpec, plan: PlanResult | None, sim: Any | None
+    ) -> dict[str, Any]:
+        """Its figures of one plan-and-execute run (file name -> matplotlib figure)."""
+        ...
+
+
+def robot_for_dims(kinds: Sequence[RobotKind], dim: int) -> RobotKind | None:
+    """The first of ``kinds`` that drives in ``dim``-D maps, or ``None``."""
+    return next((k for k in kinds if dim in k.dims), None)

@@ -1,0 +1,371 @@
+"""Chapter-5 laws for the translational quad-rotor: references, tracking law, avoidance law, V.
+
+Tracking law: the thesis writes three different disturbance terms, ``ε_i α_i`` in (5.21),
+``ε̇_i(1 - α_i)`` in (5.22) and ``ε̇_i(1 + α_i)`` in its case analysis (and ``ε̇_i α_i`` in
+(5.14)). The proof ((5.8) with (5.14): ``V̇ = -(1 + α_i) ε̇_i² + ε̇_i δ_i`` per axis) supports
+the velocity form, so the law implemented is
+
+    u_i = σ_i(ε_i + r̈_i + (1 + α_i) ε̇_i)        (5.14) saturated as in (5.17)/(5.21).
+
+Avoidance law (5.9): ``U_n = U_n,max``, the largest acceleration in the box of limits pointing
+*away* from the worst obstacle point p_n (Fig 5.1).
+
+Several obstacles (:func:`shared_avoidance_command`): the thesis proves (5.9) safe for one
+obstacle. Braking away from p_n alone can drive the robot into a second surface nearby (a wall
+and a sphere 0.53-0.59 m apart, r = 0.25 m: the quad-field study's violations). Each obstacle
+k's worst point p_k has a braking margin ``g_k`` (the quantity (5.2) tests, ``g_k > 0``: safe);
+along the motion, at the fixed surface point, ``ġ_k = c_k + G_k · (u - δ)`` is affine in the
+command (:func:`margin_rate`; at the minimising point the envelope theorem makes this the rate
+of the minimum over the surface too). A command with ``ġ_k >= 0`` keeps g_k from falling; the
+multi-obstacle law asks, for p_n and every other obstacle k near its threshold, the barrier
+condition ``min_δ ġ_k(u) >= -κ g_k`` (a margin may shrink at most exponentially, and must grow
+when negative; for p_n see below): the command is the closest one to U_n,max in the box of
+limits that meets them all (a small QP). When U_n,max meets them it is the answer unchanged,
+so wherever (5.9) keeps every margin from falling too fast the law *is* (5.9).
+When no command meets them all (two surfaces closing in from opposite sides), it maximises the
+smallest slack ``min_k (min_δ ġ_k(u) + κ g_k)`` instead.
+
+p_n's own margin (``QuadAvoidanceConfig.hold_pn``, the default): the thesis's argument that
+(5.9) keeps ``d_n - d_m`` from falling treats ``||U_n,max||`` as a constant, but with a box of
+limits it depends on the direction to p_n, which turns as the robot moves (unless it flies
+straight at p_n). Along the motion, at the fixed point p_n, ``d_m`` then changes through
+``D = ||U_n,max|| - α`` at a rate first order in the angle between the velocity and that
+direction, while the braking's slack is second order: (5.9) can lose margin at the boundary
+of (5.2). Measured: a single sphere approached almost head-on under the worst δ loses 4 cm/s
+of margin while braking and enters the region by 1.2 cm
+(``tests/regressions/quad_toward_single_sphere.yaml``). So p_n's row is held to the same
+barrier condition ``min_δ ġ_n >= -κ g_n`` as every other near obstacle, and the QP turns the
+command toward the box's corner (the margin rate's gradient, not U_n,max, is what the corner
+maximises) just enough. Once p_n's margin is below zero (5.2) has already failed (something
+outside the assumptions: a weaker plant, a late or missed reading), and p_n's row goes back to
+"no worse than (5.9)", braking straight away from p_n: the QP's command, just enough by a model
+that is wrong by then, did worse there (the accel fault at 0.75 u_max on Fig 6.3: 100 % of 42
+trials entered the region against none). ``hold_pn=False`` is the earlier rule: p_n's row no
+worse than (5.9) at any margin.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal, Protocol
+
+import numpy as np
+import quadprog
+from numpy.typing import NDArray
+
+from navstack.errors import ConfigError
+from navstack.robots.quad.geometry import braking_margin, max_accel_along
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True, slots=True)
+class Reference:
+    """The safe-mode reference (p_g | ṗ_g) of (5.3) and its acceleration.
+
+    Attributes
+    ----------
+    position, velocity, acceleration : ndarray, shape (3,)
+        m, m/s, m/s².
+    """
+
+    position: Array
+    velocity: Array
+    acceleration: Array
+
+
+class ReferenceSource(Protocol):
+    """Gives the reference at time ``t`` (s)."""
+
+    @property
+    def moving(self) -> bool:
+        """Whether the reference moves (a target to follow) or is a static goal."""
+        ...
+
+    def __call__(self, t: float) -> Reference:
+        """The reference at time ``t`` (s)."""
+        ...
+
+
+@dataclass(frozen=True)
+class StaticGoal:
+    """A goal at rest: velocity and acceleration zero (section 5.2)."""
+
+    goal: tuple[float, float, float]
+
+    @property
+    def moving(self) -> bool:
+        return False
+
+    def __call__(self, t: float) -> Reference:
+        return Reference(np.asarray(self.goal, dtype=float), np.zeros(3), np.zeros(3))
+
+
+@dataclass(frozen=True, kw_only=True)
+class CircleTarget:
+    """A target moving on a horizontal circle (Fig 6.6): ``c + R (cos ωt, sin ωt, 0)``.
+
+    Attributes
+    ----------
+    center : tuple of 3 float
+        Circle centre, m (its z is the height).
+    radius : float
+        m (> 0).
+    omega : float
+        Angular rate, rad/s.
+    phase : float
+        Angle at t = 0, rad.
+    """
+
+    center: tuple[float, float, float]
+    radius: float
+    omega: float
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.radius) and self.radius > 0):
+            raise ConfigError(f"circle radius must be > 0, got {self.radius}")
+        if not math.isfinite(self.omega):
+            raise ConfigError(f"circle omega must be finite, got {self.omega}")
+
+    @property
+    def moving(self) -> bool:
+        return True
+
+    @property
+    def max_acceleration(self) -> float:
+        """``r̈_max = R ω²``, m/s²."""
+        return self.radius * self.omega**2
+
+    def __call__(self, t: float) -> Reference:
+        a = self.phase + self.omega * t
+        c, s = math.cos(a), math.sin(a)
+        r, w = self.radius, self.omega
+        return Reference(
+            np.array([self.center[0] + r * c, self.center[1] + r * s, self.center[2]]),
+            np.array([-r * w * s, r * w * c, 0.0]),
+            np.array([-r * w * w * c, -r * w * w * s, 0.0]),
+        )
+
+
+def tracking_command(
+    position: Array, velocity: Array, ref: Reference, alpha: Array, u_max: Array
+) -> Array:
+    """Safe-mode law: ``u_i = σ_i(ε_i + r̈_i + (1 + α_i) ε̇_i)`` ((5.14) saturated, see above).
+
+    Parameters
+    ----------
+    position, velocity : ndarray, shape (3,)
+        Robot state, m and m/s.
+    ref : Reference
+        Target state and acceleration.
+    alpha, u_max : ndarray, shape (3,)
+        Disturbance bounds and acceleration limits, m/s².
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        Commanded acceleration, m/s², within ``±u_max``.
+    """
+    eps = ref.position - position
+    deps = ref.velocity - velocity
+    return np.asarray(
+        np.clip(eps + ref.acceleration + (1.0 + alpha) * deps, -u_max, u_max), dtype=np.float64
+    )
+
+
+def avoidance_command(position: Array, p_n: Array, normal: Array, u_max: Array) -> Array:
+    """Unsafe-mode law (5.9): ``U_n = U_n,max`` along ``p - p_n`` (away from p_n, Fig 5.1).
+
+    Parameters
+    ----------
+    position : ndarray, shape (3,)
+        Robot position, m.
+    p_n : ndarray, shape (3,)
+        Worst point on the avoidance-region surface, m.
+    normal : ndarray, shape (3,)
+        Outward surface normal at p_n: the direction used when the robot is on or inside the
+        surface (then ``p - p_n`` does not point away).
+    u_max : ndarray, shape (3,)
+        Limits, m/s².
+    """
+    away = position - p_n
+    n = float(np.linalg.norm(away))
+    if n < 1e-9 or float(away @ normal) <= 0.0:
+        away = normal
+    return max_accel_along(away, u_max)
+
+
+AvoidanceKind = Literal["shared", "thesis"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class QuadAvoidanceConfig:
+    """How the avoidance command is chosen when several obstacles are near (module docstring).
+
+    Attributes
+    ----------
+    kind : {"shared", "thesis"}
+        ``"shared"``: :func:`shared_avoidance_command` over every obstacle near its threshold;
+        ``"thesis"``: (5.9) alone, braking away from p_n whatever else is near.
+    rate : float
+        κ of the barrier condition ``ġ_k >= -κ g_k``, 1/s (> 0): how fast another obstacle's
+        margin may shrink, relative to its size.
+    hold_pn : bool
+        With ``kind="shared"``: hold p_n's own margin to that condition too, with one obstacle
+        as with several (module docstring); False: p_n's row no worse than (5.9), and one
+        obstacle gets (5.9) unchanged.
+    """
+
+    kind: AvoidanceKind = "shared"
+    rate: float = 2.0
+    hold_pn: bool = True
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("shared", "thesis"):
+            raise ConfigError(f"avoidance kind must be shared or thesis, got {self.kind!r}")
+        if not (math.isfinite(self.rate) and self.rate > 0):
+            raise ConfigError(f"avoidance rate must be > 0, got {self.rate}")
+
+
+_TAU = 1e-4
+"""Step of the central differences in :func:`margin_rate` (s along the motion, m/s in v)."""
+
+
+def margin_rate(
+    position: Array, velocity: Array, points: Array, u_max: Array, alpha_max: float
+) -> tuple[Array, Array]:
+    """Linearisation of the braking margins at fixed surface points: ``ġ_k = c_k + G_k · a``.
+
+    ``g_k(p, v)`` is :func:`~navstack.robots.quad.geometry.braking_margin` with ``α_max``
+    (the margin (5.2) tests); with ``ṗ = v`` and ``v̇ = a``, ``ġ_k = ∇_p g_k · v + ∇_v g_k ·
+    a``. Both gradients are central differences of the same function (so the direction
+    dependence of ``||U_k,max||`` is included), exact to O(τ²) away from the kink at
+    ``θ_k = π/2``, where the average of the two sides is taken.
+
+    Parameters
+    ----------
+    position, velocity : ndarray, shape (3,)
+        Robot state, m and m/s.
+    points : ndarray, shape (m, 3)
+        Fixed points on avoidance-region surfaces, m.
+    u_max : ndarray, shape (3,)
+        Per-axis limits, m/s².
+    alpha_max : float
+        ``||α||``, m/s².
+
+    Returns
+    -------
+    c : ndarray, shape (m,)
+        ``∇_p g_k · v``, m/s.
+    G : ndarray, shape (m, 3)
+        ``∇_v g_k``, s (the change of ``ġ_k``, m/s, per m/s² of acceleration).
+    """
+    p, v = position, velocity
+    gp, _ = braking_margin(p + _TAU * v, v, points, u_max, alpha_max)
+    gm, _ = braking_margin(p - _TAU * v, v, points, u_max, alpha_max)
+    c = (gp - gm) / (2.0 * _TAU)
+    grad = np.empty((len(points), 3))
+    for i in range(3):
+        dv = np.zeros(3)
+        dv[i] = _TAU
+        hp, _ = braking_margin(p, v + dv, points, u_max, alpha_max)
+        hm, _ = braking_margin(p, v - dv, points, u_max, alpha_max)
+        grad[:, i] = (hp - hm) / (2.0 * _TAU)
+    return np.asarray(c, dtype=np.float64), grad
+
+
+def shared_avoidance_command(
+    position: Array,
+    velocity: Array,
+    u_n: Array,
+    points: Array,
+    margins: Array,
+    u_max: Array,
+    alpha: Array,
+    alpha_max: float,
+    rate: float,
+    hold_pn: bool = True,
+) -> tuple[Array, str]:
+    """The avoidance command with obstacles near their thresholds (module docstring).
+
+    Parameters
+    ----------
+    position, velocity : ndarray, shape (3,)
+        Robot state, m and m/s.
+    u_n : ndarray, shape (3,)
+        U_n,max (5.9) for p_n, m/s².
+    points : ndarray, shape (m, 3)
+        Worst point of each near obstacle, m; row 0 is p_n.
+    margins : ndarray, shape (m,)
+        Their braking margins g_k, m.
+    u_max, alpha : ndarray, shape (3,)
+        Limits and disturbance bounds, m/s².
+    alpha_max : float
+        ``||α||``, m/s².
+    rate : float
+        κ, 1/s.
+    hold_pn : bool
+        Row 0 (p_n) held to ``ġ_n >= -κ g_n`` like the others while ``g_n >= 0``; False (or
+        ``g_n < 0``): no worse than (5.9).
+
+    Returns
+    -------
+    u : ndarray, shape (3,)
+        Command within ``±u_max``, m/s²: ``u_n`` itself when it meets every condition.
+    how : {"thesis", "closest", "maxmin"}
+        ``u_n`` unchanged (it meets every condition, or a margin is not finite: the box does
+        not beat α along some direction, outside assumption 2); the closest command that meets
+        them; or, none meeting them all, the max-min of their slacks.
+    """
+    margins = np.asarray(margins, dtype=float)
+    if not np.all(np.isfinite(margins)):  # ||U_k,max|| <= α somewhere: no finite margin (5.2)
+        return u_n, "thesis"
+    with np.errstate(invalid="ignore"):
+        c, grad = margin_rate(position, velocity, points, u_max, alpha_max)
+    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(grad))):
+        return u_n, "thesis"  # a difference step crossed into such a direction: (5.9)
+    worst_delta = np.abs(grad) @ np.asarray(alpha, dtype=float)  # max over |δ_i| <= α_i
+    floor = -rate * margins
+    if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
+        floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
+    need = floor - c + worst_delta  # rows: grad_k · u >= need_k
+    if np.all(grad @ u_n >= need - 1e-12):
+        return u_n, "thesis"
+    eye = np.eye(3)
+    box_c = np.vstack([eye, -eye])
+    box_b = np.concatenate([-u_max, -u_max])
+    scale = 1.0 / np.asarray(u_max, dtype=float) ** 2  # distance to U_n,max in units of u_max
+    how = "closest"
+    try:
+        sol = quadprog.solve_qp(
+            np.diag(scale),
+            scale * u_n,
+            np.vstack([grad, box_c]).T,
+            np.concatenate([need, box_b]),
+            0,
+        )[0]
+    except ValueError:  # no command meets them all: maximise the smallest slack
+        how = "maxmin"
+        eps = 1e-4
+        gq = np.diag(np.concatenate([eps * scale, [eps]]))
+        aq = np.concatenate([eps * scale * u_n, [1.0]])
+        rows = np.hstack([grad, -np.ones((len(need), 1))])
+        box = np.hstack([box_c, np.zeros((6, 1))])
+        sol = quadprog.solve_qp(gq, aq, np.vstack([rows, box]).T, np.concatenate([need, box_b]), 0)[
+            0
+        ][:3]
+    u = np.clip(np.asarray(sol, dtype=np.float64), -u_max, u_max)
+    return u, how
+
+
+def lyapunov(error: Array) -> float:
+    """V(ε) = ½ ||ε||² of (5.7) for ε = (ε_x, ε_y, ε_z, ε̇_x, ε̇_y, ε̇_z), shape (6,)."""
+    return 0.5 * float(error @ error)
+
+
+def lyapunov_rate(error: Array, u: Array, ref_acceleration: Array, delta: Array) -> float:
+    """V̇ of (5.8): ``Σ ε_i ε̇_i + ε̇_i (r̈_i - u_i + δ_i)``, m²/s."""
+    e, de = error[:3], error[3:]
+    return float(e @ de + de @ (ref_acceleration - u + delta))

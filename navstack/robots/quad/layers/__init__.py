@@ -1,0 +1,2 @@
+"""Alternative quad-rotor avoidance layers behind
+:class:`~navstack.robots.quad.layer.QuadAvoidanceLayer`."""

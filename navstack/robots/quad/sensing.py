@@ -1,0 +1,130 @@
+"""Which obstacles can matter: an FCL range query with a conservative horizon.
+
+:class:`QuadObstacleSensor` holds the avoidance region of every obstacle of a 3-D world and,
+for a robot position and a horizon, returns the regions of the obstacles whose surface lies
+within the horizon (FCL broad phase, exact narrow phase; ``World.within``) with their
+clearance (and, for a moving obstacle, its exact velocity and its region where it stands at
+the world's current time). The horizon is rounded up to a ladder of ``step`` metres so the
+world reuses a few probe objects instead of building one per tick.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from navstack.robots.quad.geometry import Region, make_region
+from navstack.world.fcl_world import World
+
+
+class ShiftedRegion(Region):
+    """The avoidance region of a moving obstacle: its map-position region translated by
+    ``offset`` (m, shape (3,)), where the obstacle stands at the time of sensing."""
+
+    def __init__(self, base: Region, offset: np.ndarray) -> None:
+        self.base = base
+        self.offset = offset
+        self.obstacle_id = base.obstacle_id
+
+    def project(self, x: np.ndarray) -> np.ndarray:
+        return np.asarray(self.base.project(x - self.offset) + self.offset, dtype=np.float64)
+
+    def normal(self, q: np.ndarray) -> np.ndarray:
+        return self.base.normal(q - self.offset)
+
+    def coarse(self, p: np.ndarray) -> tuple[np.ndarray, float]:
+        pts, h = self.base.coarse(p - self.offset)
+        return np.asarray(pts + self.offset, dtype=np.float64), h
+
+    def signed_distance(self, p: np.ndarray) -> tuple[float, np.ndarray]:
+        d, q = self.base.signed_distance(p - self.offset)
+        return d, np.asarray(q + self.offset, dtype=np.float64)
+
+
+_ZERO3 = np.zeros(3)
+_ZERO3.flags.writeable = False
+
+
+@dataclass(frozen=True, slots=True)
+class Candidate:
+    """An obstacle within the horizon.
+
+    Attributes
+    ----------
+    region : Region
+        Its avoidance region (the obstacle grown by r).
+    clearance : float
+        Distance from ``origin`` to the obstacle surface, m (FCL).
+    origin : ndarray, shape (3,)
+        Where the robot was when sensed, m (bounds at other points use
+        ``clearance - ||q - origin||``).
+    velocity : ndarray, shape (3,)
+        The obstacle's exact velocity at the time of sensing, m/s (zeros: static).
+    moving : bool
+        Whether the obstacle moves (then ``region`` stands where it is when sensed).
+    """
+
+    region: Region
+    clearance: float
+    origin: np.ndarray
+    velocity: np.ndarray = field(default_factory=lambda: _ZERO3)  # shared, read-only
+    moving: bool = False
+
+
+class QuadObstacleSensor:
+    """Range queries over a 3-D world's obstacles (static and unplanned alike).
+
+    Parameters
+    ----------
+    world : World
+        A 3-D world of spheres and boxes (``World.from_map(spec, include_unplanned=True)``).
+    r : float
+        Avoidance radius, m.
+    step : float
+        Horizon rounding, m.
+    """
+
+    def __init__(self, world: World, r: float, step: float = 0.5) -> None:
+        if world.dim != 3:
+            raise ValueError("the quad-rotor sensor needs a 3-D world")
+        self.world = world
+        self.r = r
+        self.step = step
+        self.regions = {ob.id: make_region(ob, r) for ob in world.obstacles}
+
+    def sense(self, position: Sequence[float] | np.ndarray, horizon: float) -> list[Candidate]:
+        """Obstacles whose surface is within ``horizon`` (m) of ``position`` (shape (3,), m)."""
+        h = self.step * math.ceil(max(horizon, self.step) / self.step)
+        origin = np.asarray(position, dtype=float)
+        found = self.world.within((float(origin[0]), float(origin[1]), float(origin[2])), h)
+        seen: dict[str, Candidate] = {}
+        world = self.world
+        for c in found:  # sorted by distance: keep each obstacle's nearest piece
+            oid = c.obstacle_id
+            if oid in seen:
+                continue
+            if oid in world.motions:
+                off = np.asarray(world.offset(oid), dtype=float)
+                region: Region = ShiftedRegion(self.regions[oid], off)
+                vel = np.asarray(world.velocity(oid), dtype=float)
+                seen[oid] = Candidate(region, c.distance, origin, vel, True)
+            else:
+                seen[oid] = Candidate(self.regions[oid], c.distance, origin)
+        return list(seen.values())
+
+    @property
+    def max_speed(self) -> float:
+        """Largest speed of any obstacle of the world, m/s (0: all static)."""
+        return self.world.max_speed
+
+    def set_time(self, t: float) -> None:
+        """Put the world's moving obstacles where they stand at time ``t`` (s)."""
+        self.world.set_time(t)
+
+    def clearance(self, position: np.ndarray) -> float:
+        """True distance from ``position`` to the nearest obstacle surface, m (inf if none)."""
+        c = self.world.clearance(tuple(float(x) for x in position))
+        return math.inf if c is None else c.distance

@@ -1,0 +1,420 @@
+"""The switching shared controller for the unicycle (thesis chapter 2).
+
+One tick: switch ζ from the detections (2.4), target Δp from the goal (2.5) or its projection
+(2.6)-(2.9), error ε (2.10)-(2.11), law (2.19) or (2.25), then the discrete-time safety guard.
+
+Decisions where the thesis is loose (each tested in ``tests/test_shared_controller.py``):
+
+- **Switch in discrete time.** ζ turns 1 by (2.4) with the heading ray cut at the distance
+  to the goal (a goal in front of a wall is not a reason to avoid the wall). It turns back to 0
+  only when both the current heading *and* the goal heading clear every detection by
+  ``r + hysteresis``: leaving as soon as the heading is tangent (the literal rule) hands the
+  robot to the tracking law, which turns it straight back into the obstacle, and ζ chatters.
+- **Several obstacles unsafe at once.** The nearest piece that makes either heading unsafe
+  gives N_L. If the projected direction, followed for ``r + hysteresis``, comes within
+  ``r + hysteresis`` of another such piece (farther pieces take over as the nearest one when
+  the robot gets there), the other tangent direction is tried; if both are blocked the robot
+  retreats along the mean of their normals (mode ``"blocked"``).
+- **Going round.** The side (clockwise or not) taken round a piece is remembered and kept
+  while it stays free, so the robot does not flip between the two tangents tick by tick.
+- **Head-on.** When ∇φ_s is parallel to the obstacle normal, N_L ∇φ_s vanishes. The target
+  length is floored at ``min(|∇φ_s|, min_lookahead)`` so the robot keeps moving, and for an
+  exactly vanishing projection the tangent nearer the current heading is taken (ties: to the
+  robot's left, counter-clockwise).
+- **ν_d, ω_d of (2.13).** ``feedforward="goal"`` (default): ν_d is the goal's own velocity
+  along θ_d (0 for a static goal or waypoint), ω_d the rate of θ_d between consecutive ticks
+  with the same mode and goal (0 across a switch or a goal jump), clipped to ±omega_max.
+  ``"target"`` differentiates the virtual target p_d = p + Δp instead (the literal reading;
+  since p_d moves with the robot in avoidance this feeds the robot's own speed back);
+  ``"none"`` sets both to 0.
+- **At the boundary.** The guard may slow a robot to a crawl at ``d_o ≈ r``, where the
+  disturbance bound makes even tangential motion inadmissible. Inside the band
+  ``[r, r + hysteresis)`` the avoidance direction therefore tilts outward (up to
+  ``escape_angle`` at ``d_o = r``), giving back the room the guard needs.
+- **Between ticks.** :func:`~navstack.robots.unicycle.guard.guard_speed` bounds the forward speed so
+  that no point of the arc driven during the tick enters the avoidance region.
+- **Moving obstacles** (an extension; the thesis assumes static ones). The switch and the
+  avoidance law see each approaching detection advanced along the line of sight by its
+  closing speed times ``closing_horizon`` (:func:`navstack.robots.unicycle.closing.advance`); the
+  guard sees the true detections and their closing speed over the tick. Static and receding
+  detections are untouched, so static maps run bit for bit as before. The guarantee and its
+  limits are in :mod:`navstack.robots.unicycle.closing`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Literal, NamedTuple
+
+from navstack.errors import ConfigError
+from navstack.robots.unicycle.closing import advance, check_horizon
+from navstack.robots.unicycle.guard import GuardConfig, guard_speed
+from navstack.robots.unicycle.laws import TrackingLaw, lyapunov
+from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState, wrap_angle
+from navstack.robots.unicycle.vectors import (
+    Vec2,
+    heading_unsafe,
+    null_space_projection,
+    obstacle_vector,
+    project,
+    safe_vector,
+    tracking_error,
+    unified_vector,
+)
+from navstack.sensors.range_sensor import Detection
+
+FeedForward = Literal["goal", "target", "none"]
+SwitchExit = Literal["goal_clear", "literal"]
+Mode = Literal["tracking", "avoidance", "blocked"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class SharedControllerConfig:
+    """Settings of the shared controller.
+
+    Attributes
+    ----------
+    radius : float
+        Avoidance radius r, m.
+    hysteresis : float
+        Extra clearance, m, both headings must have before avoidance hands back to tracking.
+    min_lookahead : float
+        Floor on the length of the avoidance target ``|Δp|``, m (head-on case).
+    escape_angle : float
+        Outward tilt of the avoidance direction at ``d_o = r``, rad (fading to 0 at
+        ``d_o = r + hysteresis``).
+    feedforward : {"goal", "target", "none"}
+        Where ν_d and ω_d come from (see the module docstring).
+    switch_exit : {"goal_clear", "literal"}
+        When avoidance ends: ``"goal_clear"`` (default) once the current and the goal heading
+        both clear every detection by ``r + hysteresis``; ``"literal"`` as soon as (2.4) says
+        safe for the current heading (chatters; kept for comparison).
+    v_limit, omega_limit : float
+        Command limits, m/s and rad/s: the robot's own limits.
+    goal_jump : float
+        A goal that moves more than this in one tick (a new waypoint) resets the feedforward, m.
+    guard : GuardConfig
+        The discrete-time safety guard.
+    closing_horizon : float
+        ``T`` of the moving-obstacle extension, s (>= 0; 0 turns it off): approaching
+        detections are advanced by closing speed × T for the switch and the avoidance law.
+    """
+
+    radius: float
+    hysteresis: float = 0.1
+    min_lookahead: float = 1.0
+    escape_angle: float = math.pi / 4
+    feedforward: FeedForward = "goal"
+    switch_exit: SwitchExit = "goal_clear"
+    v_limit: float = 1.5
+    omega_limit: float = math.pi
+    goal_jump: float = 0.5
+    guard: GuardConfig = field(default_factory=GuardConfig)
+    closing_horizon: float = 2.0
+
+    def __post_init__(self) -> None:
+        if not check_horizon(self.closing_horizon):
+            raise ConfigError(
+                f"controller closing_horizon must be >= 0 s, got {self.closing_horizon}"
+            )
+        for n in ("radius", "min_lookahead", "v_limit", "omega_limit", "goal_jump"):
+            v = getattr(self, n)
+            if not (math.isfinite(v) and v > 0):
+                raise ConfigError(f"controller {n} must be a positive number, got {v}")
+        if not (math.isfinite(self.escape_angle) and 0 <= self.escape_angle < math.pi / 2):
+            raise ConfigError(
+                f"controller escape_angle must be in [0, π/2) rad, got {self.escape_angle}"
+            )
+        if not (math.isfinite(self.hysteresis) and self.hysteresis >= 0):
+            raise ConfigError(f"controller hysteresis must be >= 0 m, got {self.hysteresis}")
+        if self.switch_exit not in ("goal_clear", "literal"):
+            raise ConfigError(
+                "controller switch_exit must be 'goal_clear' or 'literal', "
+                f"got {self.switch_exit!r}"
+            )
+        if self.feedforward not in ("goal", "target", "none"):
+            raise ConfigError(
+                "controller feedforward must be 'goal', 'target' or 'none', "
+                f"got {self.feedforward!r}"
+            )
+
+
+class ControllerMemory(NamedTuple):
+    """What the controller carries from one tick to the next (returned, never hidden).
+
+    Attributes
+    ----------
+    zeta : int
+        Mode of the previous tick: 0 tracking (safe), 1 avoidance (unsafe).
+    theta_d : float or None
+        Desired angle of the previous tick, rad.
+    goal : tuple of float or None
+        Goal of the previous tick, m.
+    target : tuple of float or None
+        Virtual target p_d of the previous tick, m.
+    primary : tuple of (str, int) or None
+        Obstacle piece that set N_L in the previous tick's avoidance.
+    side : int
+        Which way round ``primary`` the robot went: +1 counter-clockwise, -1 clockwise.
+    """
+
+    zeta: int = 0
+    theta_d: float | None = None
+    goal: Vec2 | None = None
+    target: Vec2 | None = None
+    primary: tuple[str, int] | None = None
+    side: int = 0
+
+
+class ControlInfo(NamedTuple):
+    """Diagnostics of one tick.
+
+    Attributes
+    ----------
+    zeta : int
+        Switch signal (2.4): 0 tracking, 1 avoidance.
+    mode : str
+        ``"tracking"``, ``"avoidance"`` or ``"blocked"``.
+    lyapunov : float
+        V(ε) of (2.17), m².
+    error : tuple of float
+        ε = (ε_x m, ε_y m, ε_θ rad) of (2.11).
+    target : tuple of float
+        Virtual target p_d = p + Δp (2.10), m.
+    nu_d, omega_d : float
+        Feedforward velocities used, m/s and rad/s.
+    v_nominal : float
+        Forward speed from the law before the guard, m/s.
+    obstacle_id : str or None
+        Obstacle that set N_L in avoidance.
+    """
+
+    zeta: int
+    mode: Mode
+    lyapunov: float
+    error: tuple[float, float, float]
+    target: Vec2
+    nu_d: float
+    omega_d: float
+    v_nominal: float
+    obstacle_id: str | None
+
+
+class SharedController:
+    """Switching shared controller: tracks the goal while safe, avoids when not.
+
+    Parameters
+    ----------
+    law : TrackingLaw
+        The control law, e.g. :class:`~navstack.robots.unicycle.laws.SaturationLaw`.
+    config : SharedControllerConfig
+        Radius, switch and guard settings.
+    """
+
+    def __init__(self, law: TrackingLaw, config: SharedControllerConfig) -> None:
+        self.law = law
+        self.config = config
+
+    def initial_memory(self) -> ControllerMemory:
+        """Memory for the first tick (tracking mode, no history)."""
+        return ControllerMemory()
+
+    def _avoidance_target(
+        self,
+        p: Vec2,
+        theta: float,
+        grad_s: Vec2,
+        active: list[Detection],
+        reach: float,
+        memory: ControllerMemory,
+    ) -> tuple[Vec2, Mode, str, int]:
+        """Δp in avoidance, from the nearest active piece (2.6)-(2.8) and the rules above."""
+        cfg = self.config
+        rr = cfg.radius + cfg.hysteresis
+        primary = active[0]
+        g = obstacle_vector(p, (primary.point[0], primary.point[1]))
+        proj = project(null_space_projection(g), grad_s)  # (2.8)
+        norm = math.hypot(*proj)
+        floor = min(math.hypot(*grad_s), cfg.min_lookahead)
+        d = math.hypot(*g)
+        tangent = (-g[1] / d, g[0] / d)  # counter-clockwise about the obstacle point
+        if norm > 1e-9 * max(1.0, floor):
+            u = (proj[0] / norm, proj[1] / norm)
+        else:  # head-on: the tangent nearer the heading, ties to the left
+            ch, sh = math.cos(theta), math.sin(theta)
+            side = tangent[0] * ch + tangent[1] * sh
+            if abs(side) < 1e-12:  # exactly head-on: the tangent to the left of the heading
+                side = ch * tangent[1] - sh * tangent[0]
+            u = tangent if side > 0.0 else (-tangent[0], -tangent[1])
+        length = max(norm, floor)
+        n_hat = (g[0] / d, g[1] / d)
+        # only pieces within r + hysteresis of the tangent's next r + hysteresis metres block
+        # it: a farther piece becomes the primary one itself when the robot gets there
+        horizon = min(reach, rr)
+        ccw = 1 if u[0] * tangent[0] + u[1] * tangent[1] > 0 else -1
+        order = [(u, ccw), ((-u[0], -u[1]), -ccw)]
+        if memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
+            order.reverse()  # keep going round the way we went last tick: no flip-flopping
+        for tan, side in order:
+            cand = self._tilt(tan, n_hat, d - cfg.radius)
+            heading = math.atan2(cand[1], cand[0])
+            if not any(
+                heading_unsafe(p, heading, (o.point[0], o.point[1]), rr, horizon)
+                for o in active[1:]
+            ):
+                return (length * cand[0], length * cand[1]), "avoidance", primary.obstacle_id, side
+        nx = sum((p[0] - o.point[0]) / o.distance for o in active)
+        ny = sum((p[1] - o.point[1]) / o.distance for o in active)
+        n = math.hypot(nx, ny)
+        if n < 1e-12:
+            return (0.0, 0.0), "blocked", primary.obstacle_id, 0
+        return (floor * nx / n, floor * ny / n), "blocked", primary.obstacle_id, 0
+
+    def _tilt(self, u: Vec2, n: Vec2, h: float) -> Vec2:
+        """Tangent ``u`` turned toward the outward normal ``n`` when clearance ``h`` is small.
+
+        Inside the band ``r <= d_o < r + hysteresis`` the direction turns outward by up to
+        ``escape_angle`` (at ``d_o = r``); outside it the pure tangent of (2.8) is kept. A
+        robot the guard has slowed at the boundary thereby regains room to move.
+        """
+        band = self.config.hysteresis
+        if band <= 0.0 or h >= band:
+            return u
+        beta = self.config.escape_angle * min(1.0, (band - h) / band)
+        cb, sb = math.cos(beta), math.sin(beta)
+        return (cb * u[0] + sb * n[0], cb * u[1] + sb * n[1])
+
+    def step(
+        self,
+        state: UnicycleState,
+        goal: Sequence[float],
+        detections: Sequence[Detection],
+        dt: float,
+        memory: ControllerMemory,
+        goal_velocity: Sequence[float] | None = None,
+    ) -> tuple[UnicycleCommand, ControllerMemory, ControlInfo]:
+        """One control tick.
+
+        Parameters
+        ----------
+        state : UnicycleState
+            Current pose (m, m, rad).
+        goal : sequence of float, shape (2,)
+            Goal p_g of (2.5), m.
+        detections : sequence of Detection
+            The sensor's detections, nearest first.
+        dt : float
+            Control period, s.
+        memory : ControllerMemory
+            Returned by the previous tick (or :meth:`initial_memory`).
+        goal_velocity : sequence of float, shape (2,), optional
+            Velocity of the goal, m/s, when the caller knows it (a moving target); otherwise it
+            is estimated from the goal's motion between ticks.
+
+        Returns
+        -------
+        command : UnicycleCommand
+            (ν m/s, ω rad/s).
+        memory : ControllerMemory
+            To pass to the next tick.
+        info : ControlInfo
+            ζ, V, ε and the rest, for recording.
+        """
+        cfg = self.config
+        p: Vec2 = (state.x, state.y)
+        theta = state.theta
+        sensed = detections  # the guard's: true pieces (it accounts for their motion itself)
+        detections = advance(p, detections, cfg.closing_horizon)  # moving obstacles only
+        pg: Vec2 = (float(goal[0]), float(goal[1]))
+        grad_s = safe_vector(p, pg)  # (2.5)
+        reach = math.hypot(*grad_s)
+        theta_g = math.atan2(grad_s[1], grad_s[0]) if reach > 0 else theta
+        r, rr = cfg.radius, cfg.radius + cfg.hysteresis
+        pts = [(det.point[0], det.point[1]) for det in detections]
+
+        # switch (2.4), with hysteresis on the way back; a piece is "active" in avoidance when
+        # either heading comes within r + hysteresis of it
+        def active_flags() -> list[bool]:
+            return [
+                heading_unsafe(p, theta, q, rr, reach) or heading_unsafe(p, theta_g, q, rr, reach)
+                for q in pts
+            ]
+
+        if memory.zeta == 0 or cfg.switch_exit == "literal":
+            zeta = int(any(heading_unsafe(p, theta, q, r, reach) for q in pts))
+            flags = active_flags() if zeta else []
+        else:
+            flags = active_flags()
+            zeta = int(any(flags))
+
+        mode: Mode = "tracking"
+        obstacle_id = None
+        primary_key: tuple[str, int] | None = None
+        side = 0
+        if zeta:
+            active = [det for det, f in zip(detections, flags, strict=True) if f]
+            grad_u, mode, obstacle_id, side = self._avoidance_target(
+                p, theta, grad_s, active, reach, memory
+            )
+            primary_key = (active[0].obstacle_id, active[0].piece)
+            dp = unified_vector(1, grad_u, grad_s)  # (2.9)
+        else:
+            dp = grad_s
+        target: Vec2 = (p[0] + dp[0], p[1] + dp[1])  # (2.10)
+        eps = tracking_error(theta, dp)  # (2.11)
+        theta_d = wrap_angle(theta + eps[2])
+
+        nu_d, omega_d = self._feedforward(memory, zeta, pg, target, theta_d, dt, goal_velocity)
+        v, w = self.law.command(eps, nu_d, omega_d)
+        v = min(max(v, -cfg.v_limit), cfg.v_limit)
+        w = min(max(w, -cfg.omega_limit), cfg.omega_limit)
+        v_nominal = v
+        v = guard_speed(v, w, theta, p, sensed, r, dt, cfg.v_limit, cfg.guard)
+
+        info = ControlInfo(
+            zeta,
+            mode,
+            lyapunov(eps, self.law.ky),
+            eps,
+            target,
+            nu_d,
+            omega_d,
+            v_nominal,
+            obstacle_id,
+        )
+        new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side)
+        return UnicycleCommand(v, w), new_memory, info
+
+    def _feedforward(
+        self,
+        memory: ControllerMemory,
+        zeta: int,
+        goal: Vec2,
+        target: Vec2,
+        theta_d: float,
+        dt: float,
+        goal_velocity: Sequence[float] | None,
+    ) -> tuple[float, float]:
+        """(ν_d, ω_d) of (2.13) by the configured rule."""
+        cfg = self.config
+        if cfg.feedforward == "none":
+            return 0.0, 0.0
+        ct, st = math.cos(theta_d), math.sin(theta_d)
+        if memory.goal is None or memory.theta_d is None or memory.zeta != zeta:
+            return 0.0, 0.0
+        jumped = math.dist(goal, memory.goal) > cfg.goal_jump
+        if jumped:
+            return 0.0, 0.0
+        if cfg.feedforward == "target":
+            prev = memory.target if memory.target is not None else target
+            vel = ((target[0] - prev[0]) / dt, (target[1] - prev[1]) / dt)
+        elif goal_velocity is not None:
+            vel = (float(goal_velocity[0]), float(goal_velocity[1]))
+        else:
+            vel = ((goal[0] - memory.goal[0]) / dt, (goal[1] - memory.goal[1]) / dt)
+        nu_d = vel[0] * ct + vel[1] * st
+        omega_d = wrap_angle(theta_d - memory.theta_d) / dt
+        lim = cfg.omega_limit
+        return nu_d, min(max(omega_d, -lim), lim)
