@@ -1,10 +1,10 @@
 """What the quad-rotor's shared controller assumes, in one place, and a check of a run against it.
 
-The quad-rotor (chapter 5, translational model (4.1); :class:`QuadAssumptions`,
-:func:`check_quad`, property tests in ``tests/test_quad_safety_properties.py``). The claim is
-the same (the robot centre keeps ``r`` from every surface, less 1 mm), made by the switch
-(5.2) with its discrete-time look-ahead and the avoidance law
-(:mod:`navstack.robots.quad.shared`, :mod:`navstack.robots.quad.laws`):
+The quad-rotor (chapter 5, translational model (4.1); :class:`QuadAssumptions`, :func:`check_quad`,
+property tests in ``tests/robots/quad/test_quad_safety_properties.py``). The claim is the same (the
+robot centre keeps ``r`` from every surface, less 1 mm), made by the switch (5.2) with its
+discrete-time look-ahead and the avoidance law (:mod:`navstack.robots.quad.shared`,
+:mod:`navstack.robots.quad.laws`):
 
 1. **Disturbance within α** (4.1): ``|δ_i| <= α_i`` on every axis, whatever its realisation
    (uniform, held constant at a corner, adversarial); the controller is built from the same α.

@@ -29,13 +29,13 @@ Linearised about hover (no clipping), steps 1-2 are a PID on the position error
 the defaults. The roll/pitch loop, ``s² + k_rate s + k_rate k_att = 0``, has poles at -20 and
 -30 1/s, well above them, and runs at the plant's sub-step rate (500 Hz by default).
 
-Measured with the defaults on the Q-Drone (tests in ``tests/test_quad_rigid_plant.py`` assert
-looser bounds): a 1 m step from hover overshoots 0.5 % and is within 2 cm after 2.1 s; the
-Fig 6.6 circle (radius 1 m, 0.4 rad/s, 0.5 m high) started from rest is tracked with 8 mm RMS
-over 20 s and at most 0.34 mm after 5 s; a constant 1.1 N disturbance displaces the body by at
-most 5 cm and is rejected to 1 cm within 2.6 s. The gains assume instantaneous rotors, as
-(4.3) does; they tolerate a first-order motor lag up to about 30 ms (tested: overshoot 0.9 %),
-degrade at 50 ms (19 % overshoot) and go unstable near 80 ms.
+Measured with the defaults on the Q-Drone (tests in ``tests/robots/quad/test_quad_rigid_plant.py``
+assert looser bounds): a 1 m step from hover overshoots 0.5 % and is within 2 cm after 2.1 s; the
+Fig 6.6 circle (radius 1 m, 0.4 rad/s, 0.5 m high) started from rest is tracked with 8 mm RMS over
+20 s and at most 0.34 mm after 5 s; a constant 1.1 N disturbance displaces the body by at most 5 cm
+and is rejected to 1 cm within 2.6 s. The gains assume instantaneous rotors, as (4.3) does; they
+tolerate a first-order motor lag up to about 30 ms (tested: overshoot 0.9 %), degrade at 50 ms (19 %
+overshoot) and go unstable near 80 ms.
 """
 
 from __future__ import annotations

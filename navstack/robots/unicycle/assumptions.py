@@ -1,13 +1,12 @@
 """What the unicycle's shared controller assumes, in one place, and a check of a run against it.
 
-The safety claim (the robot centre never comes closer than ``r`` to an obstacle surface, less a
-1 mm numerical tolerance) is made by :mod:`navstack.robots.unicycle.guard` for every *detected
-convex
-piece* under *bounded* disturbance and noise. The thesis states its own assumptions loosely
-(chapter 2: ``|δ_i| <= α`` in (2.15), exact or bounded-error closest points in section 2.2, a
-constant radius r); the rest below come from what the guard's proof and the switch need. Each
-is a field of :class:`UnicycleAssumptions` and a check in :func:`check_unicycle`, and the
-property tests (``tests/test_safety_properties.py``) draw their maps and runs inside them.
+The safety claim (the robot centre never comes closer than ``r`` to an obstacle surface, less a 1 mm
+numerical tolerance) is made by :mod:`navstack.robots.unicycle.guard` for every *detected convex
+piece* under *bounded* disturbance and noise. The thesis states its own assumptions loosely (chapter
+2: ``|δ_i| <= α`` in (2.15), exact or bounded-error closest points in section 2.2, a constant radius
+r); the rest below come from what the guard's proof and the switch need. Each is a field of
+:class:`UnicycleAssumptions` and a check in :func:`check_unicycle`, and the property tests
+(``tests/robots/unicycle/test_safety_properties.py``) draw their maps and runs inside them.
 
 1. **Disturbance within α** (thesis (2.15), ``|δ_i| <= α``): ``run.disturbance_bound <= α`` of
    the law. The guard's bounds are built from the same number

@@ -3,7 +3,8 @@
 One tick: switch ζ from the detections (2.4), target Δp from the goal (2.5) or its projection
 (2.6)-(2.9), error ε (2.10)-(2.11), law (2.19) or (2.25), then the discrete-time safety guard.
 
-Decisions where the thesis is loose (each tested in ``tests/test_shared_controller.py``):
+Decisions where the thesis is loose (each tested in
+``tests/robots/unicycle/test_shared_controller.py``):
 
 - **Switch in discrete time.** ζ turns 1 by (2.4) with the heading ray cut at the distance
   to the goal (a goal in front of a wall is not a reason to avoid the wall). It turns back to 0

@@ -16,11 +16,11 @@ repulsion of each sensed avoidance region i within the influence distance ρ_0 o
 repulsion is the box's full acceleration along n_i. ``sat`` clips each axis to ±u_i,max; the
 velocity cut-off of section 6.1 follows, as in the shared controller.
 
-Known properties, kept as they are (measured in ``tests/test_quad_layers.py``): the field has
-no notion of braking distance, so a fast approach can run into the region (the repulsion is
-bounded by u_max); and where attraction and repulsion balance (a goal straight behind a wall
-or sphere) the robot comes to rest short of it, a local minimum. The quad loop has no stall
-rule: such a run hovers there until its time limit (status ``timeout``), never loops forever.
+Known properties, kept as they are (measured in ``tests/robots/quad/test_quad_layers.py``): the
+field has no notion of braking distance, so a fast approach can run into the region (the repulsion
+is bounded by u_max); and where attraction and repulsion balance (a goal straight behind a wall or
+sphere) the robot comes to rest short of it, a local minimum. The quad loop has no stall rule: such
+a run hovers there until its time limit (status ``timeout``), never loops forever.
 
 The layer intervenes (ζ = 1) on the ticks where some repulsion acts.
 """

@@ -23,12 +23,11 @@ it at ``d_o = r + ℓ``, so a passage needs a width of ``2(r + ℓ)`` to be driv
 the small default ℓ = 0.1 m: with ℓ = 0.2 m the Bug Trap's 1 m corridor between the bottom
 wall and the unplanned rock (``2(r + ℓ) = 1.1`` m) stalls the robot (measured).
 
-**Constraint.** With n_i held for the tick, ``ḣ_i = n_i·J u = a_i·u``. The filter asks
-``a_i·u >= -γ h_i + δ``, where ``δ = δ̄_1 + δ̄_2 + ℓ δ̄_3`` (``margin``) bounds what the
-velocity disturbance can take off ḣ_i, so the robustified condition holds for every
-disturbance realisation. The condition is a continuous-time one, imposed at each tick and held
-for the tick (γ dt = 0.01 at 100 Hz); ``tests/test_layer_maps.py`` measures the clearance it
-keeps on the project maps.
+**Constraint.** With n_i held for the tick, ``ḣ_i = n_i·J u = a_i·u``. The filter asks ``a_i·u >= -γ
+h_i + δ``, where ``δ = δ̄_1 + δ̄_2 + ℓ δ̄_3`` (``margin``) bounds what the velocity disturbance can
+take off ḣ_i, so the robustified condition holds for every disturbance realisation. The condition is
+a continuous-time one, imposed at each tick and held for the tick (γ dt = 0.01 at 100 Hz);
+``tests/robots/unicycle/test_layer_maps.py`` measures the clearance it keeps on the project maps.
 
 **QP.** ``min ½ (u - u_n)ᵀ W (u - u_n)``, ``W = diag(1, ℓ²)`` (the change of the
 look-ahead point's velocity: braking 1 m/s costs as much as turning 1/ℓ rad/s), subject to

@@ -37,17 +37,16 @@ Every ``interval`` seconds (the paper's 0.25 s), from the command held so far (�
    1), ``ν / v_max``. The admissible sample with the largest G is commanded.
 
    **Weights.** Default α = β = γ = 0.2 (equal weights). The paper's own values could not be
-   checked: the copies of Fox, Burgard and Thrun (1997) searched for this (the paper's
-   abstract and introduction, secondary summaries of ``G = σ(α heading + β dist + γ vel)``)
-   name the three terms (progress toward the goal, forward velocity, distance to the next
-   obstacle on the trajectory) but not the weights of its experiments; the values α = 2,
-   β = γ = 0.2 used here before were recalled, not verified, and are kept only as a tested
-   setting. They are not a sound default for these maps whatever their source: with α = 2
-   the robot stops in front of an obstacle that sits on its line to the goal and stays there
-   (standing still facing the goal scores α + β; no arc round the obstacle wins back the
-   heading it gives up), measured on all three project maps (``tests/test_layer_maps.py``).
-   With equal weights the same layer reaches every goal. (The summaries smooth G with σ;
-   not done here.)
+   checked: the copies of Fox, Burgard and Thrun (1997) searched for this (the paper's abstract and
+   introduction, secondary summaries of ``G = σ(α heading + β dist + γ vel)``) name the three terms
+   (progress toward the goal, forward velocity, distance to the next obstacle on the trajectory) but
+   not the weights of its experiments; the values α = 2, β = γ = 0.2 used here before were recalled,
+   not verified, and are kept only as a tested setting. They are not a sound default for these maps
+   whatever their source: with α = 2 the robot stops in front of an obstacle that sits on its line
+   to the goal and stays there (standing still facing the goal scores α + β; no arc round the
+   obstacle wins back the heading it gives up), measured on all three project maps
+   (``tests/robots/unicycle/test_layer_maps.py``). With equal weights the same layer reaches every
+   goal. (The summaries smooth G with σ; not done here.)
 
 If no sample is admissible (a new piece appears close ahead, or the disturbance pushed the
 robot) the layer brakes as hard as the limit allows along the current arc:

@@ -28,7 +28,7 @@ from navstack.experiments.spec import load_spec, parse_spec
 from navstack.experiments.store import TIMING_COLUMNS, ResultStore
 from navstack.world.fcl_world import World
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 BUG_TRAP = str(ROOT / "maps" / "bug_trap.yaml")
 
 

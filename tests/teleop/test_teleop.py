@@ -41,7 +41,7 @@ from navstack.world.fcl_world import World
 from navstack.world.mapfile import load_map, parse_map
 from navstack.world.spec import MapSpec
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TELEOP_MAP = ROOT / "maps" / "teleop.yaml"
 FIG3_3_KEYS = ROOT / "experiments" / "teleop_fig3_3.keys"
 R = 0.35

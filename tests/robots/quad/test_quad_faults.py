@@ -21,7 +21,7 @@ from navstack.robots.quad.sensing import QuadObstacleSensor
 from navstack.sim.faults import FaultConfig, fault_rng
 from navstack.world.fcl_world import World
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def _fig6_1(**kw: Any) -> tuple[Any, QuadRunSpec]:

@@ -17,7 +17,7 @@ from navstack.world.fcl_world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
 
-MAPS = Path(__file__).resolve().parents[1] / "maps"
+MAPS = Path(__file__).resolve().parents[3] / "maps"
 SEEDS = range(10)
 
 

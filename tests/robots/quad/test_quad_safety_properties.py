@@ -14,7 +14,8 @@ measured by the simulation on the true geometry (FCL).
 
 Size: the CI run is deterministic (``derandomize=True``) and small. A larger campaign::
 
-    NAVSTACK_HYPOTHESIS_EXAMPLES=5000 python -m pytest -q tests/test_quad_safety_properties.py \\
+    NAVSTACK_HYPOTHESIS_EXAMPLES=5000 python -m pytest -q \\
+        tests/robots/quad/test_quad_safety_properties.py \\
         -p no:cacheprovider --hypothesis-seed=1
 
 (with the variable set the run is randomised, so processes with different seeds split a
@@ -52,7 +53,7 @@ from navstack.world.shapes import Obstacle, Sphere
 from navstack.world.spec import MapSpec
 
 Array = NDArray[np.float64]
-REGRESSIONS = Path(__file__).resolve().parent / "regressions"
+REGRESSIONS = Path(__file__).resolve().parents[2] / "regressions"
 INDEX = REGRESSIONS / "quad_runs.yaml"
 TOLERANCE = 1e-3
 """Allowed numerical entry into the avoidance region, m."""
@@ -350,7 +351,7 @@ def test_moving_and_overlapping_obstacles_are_outside_the_quad_assumptions() -> 
 
     from navstack.world.mapfile import load_map
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[3]
     moving = load_map(root / "maps" / "quad_moving.yaml")
     lines = check_quad(moving, QuadRunSpec())
     assert any(line.startswith("static obstacles:") for line in lines)

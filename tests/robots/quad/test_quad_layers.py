@@ -202,6 +202,6 @@ def test_quad_layers_fly_clear_of_moving_spheres(layer: str) -> None:
 
     from navstack.world.mapfile import load_map
 
-    spec = load_map(Path(__file__).resolve().parents[1] / "maps" / "quad_moving.yaml")
+    spec = load_map(Path(__file__).resolve().parents[3] / "maps" / "quad_moving.yaml")
     res = run_quad(spec, QuadRunSpec(layer=layer, seed=0))
     assert res.metrics().min_clearance_minus_r >= 0.0

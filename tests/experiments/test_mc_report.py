@@ -24,7 +24,7 @@ from navstack.experiments.stats import Z95, wilson_interval
 from navstack.experiments.store import ResultStore
 from navstack.viz.montecarlo import box_figure, clearance_histogram, success_figure
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _brute_wilson(k: int, n: int) -> tuple[float, float]:

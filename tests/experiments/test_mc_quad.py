@@ -14,7 +14,7 @@ from navstack.experiments.runner import run_spec
 from navstack.experiments.spec import parse_spec
 from navstack.experiments.store import TIMING_COLUMNS, ResultStore
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _doc(**params: Any) -> dict[str, Any]:

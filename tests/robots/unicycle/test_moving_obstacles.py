@@ -41,7 +41,7 @@ from navstack.world.motion import ConstantVelocity, Waypoints
 from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere
 from navstack.world.spec import MapSpec
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def _doc(name: str) -> Any:

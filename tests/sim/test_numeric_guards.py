@@ -170,7 +170,7 @@ def test_a_clean_run_has_no_numeric_tick() -> None:
 # Absurd parameters are rejected where they are loaded
 # ---------------------------------------------------------------------------------------------
 
-_MAP = yaml.safe_load((Path(__file__).resolve().parents[1] / "maps" / "fig3_1.yaml").read_text())
+_MAP = yaml.safe_load((Path(__file__).resolve().parents[2] / "maps" / "fig3_1.yaml").read_text())
 
 
 def _map_with(**changes: Any) -> dict[str, Any]:

@@ -64,7 +64,7 @@ from navstack.world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
 
-MAPS = Path(__file__).resolve().parents[1] / "maps"
+MAPS = Path(__file__).resolve().parents[3] / "maps"
 
 
 def _map(name: str) -> MapSpec:

@@ -16,7 +16,7 @@ from navstack.experiments.runner import run_spec
 from navstack.experiments.spec import load_spec, parse_spec
 from navstack.experiments.store import ResultStore
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 MC = ROOT / "experiments" / "montecarlo"
 
 

@@ -22,9 +22,9 @@ from navstack.world.mapfile import load_map, parse_map, validate_map
 from navstack.world.shapes import Box, Circle, Polygon, Sphere
 from navstack.world.spec import MapSpec
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 MAPS = ROOT / "maps"
-FIXTURES = Path(__file__).resolve().parent / "data" / "maps"
+FIXTURES = Path(__file__).resolve().parents[1] / "data" / "maps"
 
 Doc = dict[str, Any]
 

@@ -31,7 +31,7 @@ from navstack.world.mapfile import load_map, parse_map
 from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere
 from navstack.world.spec import MapSpec
 
-MAPS = Path(__file__).resolve().parents[1] / "maps"
+MAPS = Path(__file__).resolve().parents[2] / "maps"
 FAST_RRT = PlannerConfig(algorithm="rrt", range=5.0, time_budget=5.0)
 
 

@@ -14,7 +14,7 @@ from navstack.reproduce.command import EXPERIMENT_DIR, spec_names
 from navstack.reproduce.runner import RunOutcome
 from navstack.reproduce.spec import Claim
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_every_bundled_spec_loads_and_names_a_thesis_figure() -> None:

@@ -10,7 +10,7 @@ short plan) and a short closed-loop run, in a worker process so that a crash in 
 reported with its input instead of killing pytest.
 
 CI runs a deterministic handful; ``NAVSTACK_HYPOTHESIS_EXAMPLES`` sets the number of
-examples per test (see ``tests/test_safety_properties.py``).
+examples per test (see ``tests/robots/unicycle/test_safety_properties.py``).
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ from navstack.reproduce.spec import load_experiment, parse_experiment
 from navstack.teleop.keys import load_key_script, parse_key_script
 from navstack.world.mapfile import load_map, parse_map
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 _ENV = os.environ.get("NAVSTACK_HYPOTHESIS_EXAMPLES")
 EXAMPLES = int(_ENV) if _ENV else 150
 

@@ -8,7 +8,8 @@ geometry.
 
 Size: the CI run is deterministic (``derandomize=True``) and small. A larger campaign::
 
-    NAVSTACK_HYPOTHESIS_EXAMPLES=5000 python -m pytest -q tests/test_safety_properties.py \\
+    NAVSTACK_HYPOTHESIS_EXAMPLES=5000 python -m pytest -q \\
+        tests/robots/unicycle/test_safety_properties.py \\
         -p no:cacheprovider --hypothesis-seed=1
 
 sets the number of examples; with the variable set the run is randomised, so several
@@ -55,7 +56,7 @@ from navstack.world.mapfile import load_map, validate_map
 from navstack.world.shapes import Obstacle
 from navstack.world.spec import MapSpec
 
-REGRESSIONS = Path(__file__).resolve().parent / "regressions"
+REGRESSIONS = Path(__file__).resolve().parents[2] / "regressions"
 TOLERANCE = 1e-3
 """Allowed numerical entry into the avoidance region, m."""
 

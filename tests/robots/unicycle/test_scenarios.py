@@ -11,7 +11,7 @@ from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
 from navstack.sim.status import ExitStatus
 from navstack.world.mapfile import load_map
 
-MAPS = Path(__file__).resolve().parents[1] / "maps"
+MAPS = Path(__file__).resolve().parents[3] / "maps"
 TOL = 1e-3  # m: documented numerical tolerance on "never enters the avoidance region"
 SEEDS = range(20)
 

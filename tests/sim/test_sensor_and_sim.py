@@ -21,7 +21,7 @@ from navstack.sim.status import ExitStatus
 from navstack.world import Box, Circle, World
 from navstack.world.mapfile import load_map
 
-MAPS = Path(__file__).resolve().parents[1] / "maps"
+MAPS = Path(__file__).resolve().parents[2] / "maps"
 
 
 def _world() -> World:

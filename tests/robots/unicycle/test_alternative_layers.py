@@ -31,7 +31,7 @@ from navstack.sim.status import ExitStatus
 from navstack.world import Box, Circle, World
 from navstack.world.mapfile import load_map
 
-MAPS = Path(__file__).resolve().parents[1] / "maps"
+MAPS = Path(__file__).resolve().parents[3] / "maps"
 
 
 def _run(world: World, layer: object, start: UnicycleState, goal: tuple[float, float], **kw: float):  # type: ignore[no-untyped-def]

@@ -13,7 +13,7 @@ from navstack.planning import load_preset, path_is_valid
 from navstack.robots.quad.scenario import scenario
 from navstack.sim.status import ExitStatus
 
-MAPS = Path(__file__).resolve().parents[1] / "maps"
+MAPS = Path(__file__).resolve().parents[3] / "maps"
 
 
 @pytest.mark.parametrize("seed", range(3))

@@ -42,7 +42,7 @@ from navstack.world.mapfile import load_map
 from navstack.world.shapes import Circle
 from navstack.world.spec import MapSpec
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 FIG3_1 = ROOT / "maps" / "fig3_1.yaml"
 
 
