@@ -46,6 +46,7 @@ from navstack.reproduce import command as experiment_command
 from navstack.robots.base import RobotKind
 from navstack.robots.registry import ROBOTS, get_robot, robot_for_map
 from navstack.sequencing import SequencerConfig
+from navstack.sequencing.navigator import ReplanConfig
 from navstack.sim.faults import FaultConfig, faults_from_mapping, parse_fault_option
 from navstack.sim.loop import RunResult
 from navstack.sim.status import ExitStatus
@@ -228,10 +229,32 @@ def build_parser() -> argparse.ArgumentParser:
         "--planner-seed", type=int, default=None, help="seed of the planner alone (default: --seed)"
     )
     run.add_argument(
+        "--follow",
+        choices=("path", "waypoints"),
+        default="path",
+        help="how the plan becomes goals: path (default) moves a target along the plan's "
+        "segments, so the robot keeps the plan's margin and passes openings along them; "
+        "waypoints is the thesis's sequencer, one vertex at a time within --acceptance-radius",
+    )
+    run.add_argument(
+        "--no-replan",
+        action="store_true",
+        help="keep the one plan (the thesis's); by default the robot remembers the obstacles "
+        "its sensor saw and replans over the static map plus them when the path ahead is "
+        "blocked or it stops making progress (at most 5 times)",
+    )
+    run.add_argument(
+        "--follow-speed",
+        type=_positive,
+        default=None,
+        help="speed of the path-following target, m/s (default: the robot's, 0.5 for the "
+        "unicycle, the velocity cut-off for the quad-rotor)",
+    )
+    run.add_argument(
         "--acceptance-radius",
         type=_positive,
         default=1.0,
-        help="move on to the next waypoint within this distance, m (1.0)",
+        help="with --follow waypoints: move on to the next waypoint within this distance, m (1.0)",
     )
     run.add_argument("--out", type=Path, default=None, help="output folder (default: no files)")
     run.add_argument(
@@ -382,10 +405,14 @@ def _plan_summary(res: PlanResult) -> str:
         what = f"no exact path; the nearest vertex is {res.goal_distance:.2f} m from the goal"
     else:
         what = "no path"
-    return (
+    line = (
         f"{res.planner:>13}: {res.status.value:<11} {what}; planned in "
         f"{1000 * res.planning_time:.1f} ms, {res.vertex_count} vertices, seed {res.seed}"
     )
+    if res.margin_notes:  # the preset's margin was lowered: say to what, and why
+        why = "; ".join(res.margin_notes)
+        line += f"\n{'':>13}  planning margin {res.margin:g} m ({why})"
+    return line
 
 
 def _preset(args: argparse.Namespace) -> PlannerConfig:
@@ -422,15 +449,25 @@ def _cmd_run(args: argparse.Namespace) -> int:
             planner,
             robot=kind,
             planner_seed=args.planner_seed,
-            sequencer=SequencerConfig(acceptance_radius=args.acceptance_radius),
+            sequencer=SequencerConfig(
+                follow=args.follow,
+                speed=args.follow_speed,
+                acceptance_radius=args.acceptance_radius,
+            ),
             progress=_progress_printer(planner.time_budget) if not missions else None,
             extend_duration=args.duration is None,
+            replan=ReplanConfig(enabled=not args.no_replan),
         )
     plan = next(iter(missions.values())).plan
     if plan is not None:
         print(_plan_summary(plan))
     for law, mission in missions.items():
         print(mission.summary(kind.label(runs[law])))
+        for r in mission.replans:
+            print(
+                f"{'':>13}  replan at t = {r.t:.1f} s ({r.reason}): {r.status}"
+                + (f", {r.length:.2f} m" if r.status == "exact" else "")
+            )
     if args.out is not None:
         from navstack.outputs import write_mission
 

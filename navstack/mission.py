@@ -10,11 +10,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from navstack.planning import PlannerConfig, PlanResult, PlanStatus, plan
+from navstack.planning import PlannerConfig, PlanResult, PlanStatus
+from navstack.planning.margins import plan_with_margins
 from navstack.planning.ompl_planner import ProgressCallback
 from navstack.robots.base import RobotKind
 from navstack.robots.registry import robot_for_map
-from navstack.sequencing import SequencerConfig, WaypointSequencer
+from navstack.sequencing import SequencerConfig, goal_source
+from navstack.sequencing.navigator import Navigator, Replan, ReplanConfig, replan_summary
 from navstack.sim.loop import RunResult
 from navstack.sim.status import ExitStatus
 from navstack.world.fcl_world import World
@@ -33,11 +35,14 @@ class MissionResult:
         The closed-loop run (``None`` when planning failed and nothing was executed).
     robot : str
         The robot's registry name.
+    replans : tuple of Replan
+        Every replanning attempt during the run (empty without replanning).
     """
 
     plan: PlanResult | None
     sim: RunResult | None
     robot: str = "unicycle"
+    replans: tuple[Replan, ...] = ()
 
     @property
     def status(self) -> ExitStatus:
@@ -55,6 +60,8 @@ class MissionResult:
             out.update(self.plan.to_dict())
         if self.sim is not None and self.sim.ticks:
             out["waypoints_reached"] = int(max(self.sim.goal_index.max(), 0))
+        if self.plan is not None and self.sim is not None:
+            out.update(replan_summary(self.replans))
         return out
 
     def summary(self, label: str) -> str:
@@ -76,8 +83,10 @@ def plan_map(
     seed: int = 0,
     progress: ProgressCallback | None = None,
 ) -> PlanResult:
-    """Plan from the map's start to its goal over its static obstacles (see :func:`plan`)."""
-    return plan(
+    """Plan from the map's start to its goal over its static obstacles, lowering the margin
+    where the start, the goal or the only passage needs it
+    (:func:`~navstack.planning.margins.plan_with_margins`)."""
+    return plan_with_margins(
         planner_world(spec),
         spec.start,
         spec.goal,
@@ -99,6 +108,7 @@ def run_mission(
     sequencer: SequencerConfig | None = None,
     progress: ProgressCallback | None = None,
     extend_duration: bool = False,
+    replan: ReplanConfig | None = None,
 ) -> MissionResult:
     """Plan over the static map, then run the robot's controller along the plan.
 
@@ -118,12 +128,16 @@ def run_mission(
     planner_seed : int, optional
         Seed of OMPL's RNG (default: the run's seed).
     sequencer : SequencerConfig, optional
-        The waypoint acceptance radius.
+        How the plan becomes goals: path following (default) or the thesis's waypoints.
     progress : callable, optional
         Called during planning with (elapsed s, best length m or NaN).
     extend_duration : bool
         Let the robot lengthen the run's time limit for a long plan
         (``RobotKind.suggested_duration``).
+    replan : ReplanConfig, optional
+        Replanning over the static map plus the sensed obstacles when the path ahead is
+        blocked or progress stalls (:class:`~navstack.sequencing.navigator.Navigator`; on by
+        default; ``ReplanConfig(enabled=False)`` keeps the one plan, as the thesis does).
 
     Returns
     -------
@@ -141,5 +155,19 @@ def run_mission(
         return MissionResult(plan=result, sim=None, robot=kind.name)
     if extend_duration:
         run = kind.suggested_duration(run, result)
-    source = WaypointSequencer(result.path, sequencer)
-    return MissionResult(plan=result, sim=kind.simulate(spec, run, source), robot=kind.name)
+    speed = kind.follow_speed(run)
+    cfg = replan or ReplanConfig()
+    if not cfg.enabled:
+        source = goal_source(result.path, sequencer, speed=speed)
+        return MissionResult(plan=result, sim=kind.simulate(spec, run, source), robot=kind.name)
+    nav = Navigator(
+        spec=spec,
+        path=result.path,
+        planner=planner or PlannerConfig(),
+        sequencer=sequencer,
+        speed=speed,
+        seed=seed + 1,
+        config=cfg,
+    )
+    sim = kind.simulate(spec, run, nav)
+    return MissionResult(plan=result, sim=sim, robot=kind.name, replans=tuple(nav.replans))

@@ -38,6 +38,10 @@ class PlannerConfig:
     margin : float
         Planning margin, m: states and segments keep ``r + margin`` from every static
         obstacle, so the shared controller tracks the plan without switching to avoidance.
+    adapt_margin : bool
+        When the start, the goal or the only passage needs it, plan again with smaller margins
+        (half, a quarter, then 0) and report the one used (:func:`~navstack.planning.margins.
+        plan_with_margins`); ``False`` plans with ``margin`` alone.
     goal_tolerance : float
         A path ending this close to the goal is exact, m.
     simplify : bool
@@ -53,6 +57,7 @@ class PlannerConfig:
     stop_at_first: bool = True
     iterations: int | None = None
     margin: float = 0.25
+    adapt_margin: bool = True
     goal_tolerance: float = 0.05
     simplify: bool = True
 

@@ -230,6 +230,7 @@ def plan(
             seed=seed,
             goal_distance=math.nan,
             tree=tree,
+            margin=cfg.margin,
         )
     solution = og.PathGeometric(ss.getSolutionPath())  # an owned copy
     raw = _path_array(solution, dim)
@@ -256,6 +257,7 @@ def plan(
         goal_distance=float(np.linalg.norm(path[-1] - np.asarray(goal, dtype=float))),
         best_cost=cost,
         tree=tree,
+        margin=cfg.margin,
     )
 
 

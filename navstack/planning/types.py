@@ -87,6 +87,10 @@ class PlanResult:
         The planner's best path length when it reports one (RRT*), m; NaN otherwise.
     tree : PlannerTree
         The search tree.
+    margin : float
+        The planning margin the path keeps beyond r, m (NaN when unknown).
+    margin_notes : tuple of str
+        Why larger margins were not used (one line each), when the planner had to lower it.
     """
 
     status: PlanStatus
@@ -100,6 +104,8 @@ class PlanResult:
     seed: int
     goal_distance: float
     best_cost: float = math.nan
+    margin: float = math.nan
+    margin_notes: tuple[str, ...] = ()
     tree: PlannerTree = field(
         default_factory=lambda: PlannerTree(
             vertices=np.zeros((0, 2)), edges=np.zeros((0, 2), dtype=np.int64)
@@ -131,4 +137,5 @@ class PlanResult:
             "plan_goal_distance": self.goal_distance,
             "best_cost": self.best_cost,
             "planner_seed": self.seed,
+            "plan_margin": self.margin,
         }

@@ -111,6 +111,7 @@ def run_unicycle_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
     from navstack.planning import load_preset
     from navstack.robots.unicycle.scenario import RunSpec
     from navstack.sequencing import SequencerConfig
+    from navstack.sequencing.navigator import ReplanConfig
     from navstack.sim.loop import SimConfig
 
     assert spec.map is not None
@@ -134,8 +135,13 @@ def run_unicycle_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
         load_preset(planner) if planner != "none" else None,
         use_planner=planner != "none",
         planner_seed=planner_seed if isinstance(planner_seed, int) else None,
-        sequencer=SequencerConfig(acceptance_radius=_num(s, "acceptance_radius", 1.0)),
+        # the thesis's figures follow the plan waypoint by waypoint (its Algorithm 1)
+        sequencer=SequencerConfig(
+            follow=_str(s, "follow", "waypoints"),  # type: ignore[arg-type]
+            acceptance_radius=_num(s, "acceptance_radius", 1.0),
+        ),
         extend_duration=duration is None,
+        replan=ReplanConfig(enabled=False),  # the thesis plans once
     )
     return RunOutcome(label=run.label, metrics=mission.metrics(), result=mission, settings=s)
 
@@ -173,6 +179,8 @@ def run_quad_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
     from navstack.mission import run_mission
     from navstack.planning import load_preset
     from navstack.robots.quad.scenario import scenario
+    from navstack.sequencing import SequencerConfig
+    from navstack.sequencing.navigator import ReplanConfig
 
     s = run.settings
     overrides: dict[str, object] = {"seed": _int(s, "seed", 0)}
@@ -190,6 +198,9 @@ def run_quad_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
         quad_run,
         load_preset(planner) if planner != "none" else None,
         use_planner=planner != "none",
+        # the thesis's figures follow the plan waypoint by waypoint
+        sequencer=SequencerConfig(follow=_str(s, "follow", "waypoints")),  # type: ignore[arg-type]
+        replan=ReplanConfig(enabled=False),  # the thesis plans once
     )
     return RunOutcome(label=run.label, metrics=mission.metrics(), result=mission, settings=s)
 

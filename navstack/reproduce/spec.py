@@ -45,9 +45,10 @@ KIND_SETTINGS: dict[str, tuple[str, ...]] = {
         "duration",
         "dt",
         "acceptance_radius",
+        "follow",
     ),
     "teleop": ("law", "seed", "script", "duration"),
-    "quad": ("scenario", "plant", "seed", "duration", "preset", "planner"),
+    "quad": ("scenario", "plant", "seed", "duration", "preset", "planner", "follow"),
 }
 """Settings each experiment kind accepts (in ``defaults`` and in every run)."""
 

@@ -53,6 +53,10 @@ class RobotKind(Protocol):
         the robot's defaults; ``law`` picks one law)."""
         ...
 
+    def follow_speed(self, run: Any) -> float:
+        """The default speed of a path-following target for this robot, m/s."""
+        ...
+
     def suggested_duration(self, run: Any, plan: PlanResult | None) -> Any:
         """``run`` with its time limit lengthened for a long plan, or ``run`` unchanged."""
         ...

@@ -89,6 +89,7 @@ class PathFollower:
         self.length = float(self._cum[-1])
         self._s = 0.0
         self._t: float | None = None
+        self._velocity = np.zeros(arr.shape[1])
 
     @property
     def final_goal(self) -> tuple[float, ...]:
@@ -149,10 +150,31 @@ class PathFollower:
         ahead = self.project(position, s, min(s + cfg.window, self.length))
         s = max(s, ahead)  # the robot passed the target: it jumps to the robot's projection
         here = np.asarray(position[: self.path.shape[1]], dtype=float)
-        if float(np.linalg.norm(self.point(s) - here)) <= cfg.leash:
+        self._velocity = np.zeros(self.path.shape[1])
+        if float(np.linalg.norm(self.point(s) - here)) <= cfg.leash and s < self.length:
             s = min(s + cfg.speed * dt, self.length)
+            if s < self.length:
+                self._velocity = cfg.speed * self._tangent(s)
         self._s = s
         return tuple(float(v) for v in self.point(s))
+
+    def remaining(self) -> NDArray[np.float64]:
+        """The path still ahead of the target: the target, then the vertices after it, shape
+        (k, dim)."""
+        i = int(np.searchsorted(self._cum, self._s, side="right"))
+        return np.vstack([self.point(self._s), self.path[i:]])
+
+    def goal_velocity(self) -> tuple[float, ...]:
+        """The target's velocity at the last call, m/s (zero while it waits or at the end)."""
+        return tuple(float(v) for v in self._velocity)
+
+    def _tangent(self, s: float) -> NDArray[np.float64]:
+        """The unit direction of the segment at arc length ``s``."""
+        i = int(np.searchsorted(self._cum, s, side="right")) - 1
+        i = min(max(i, 0), self.path.shape[0] - 2)
+        d = self.path[i + 1] - self.path[i]
+        n = float(np.linalg.norm(d))
+        return np.asarray(d / n if n > 0 else d, dtype=float)
 
     def distance_to_go(self, position: Sequence[float]) -> float:
         """The path left after the target plus the robot's distance to it, m."""

@@ -10,23 +10,41 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.sequencing.follower import FollowerConfig, FollowMode, PathFollower
 
 
 @dataclass(frozen=True, kw_only=True)
 class SequencerConfig:
-    """When the sequencer moves on.
+    """How a plan becomes the controller's goals.
 
     Attributes
     ----------
+    follow : {"path", "waypoints"}
+        ``"path"`` (default): a virtual target moves along the plan's polyline
+        (:class:`~navstack.sequencing.follower.PathFollower`); ``"waypoints"``: the thesis's
+        sequencer, one vertex at a time (:class:`WaypointSequencer`).
     acceptance_radius : float
-        The robot moves on to the next waypoint once it is this close to the current one, m.
-        Larger values cut corners earlier (the plan's margin should cover the cut); smaller
-        ones make the unicycle slow down at every waypoint.
+        Waypoints: the robot moves on to the next waypoint once it is this close to the
+        current one, m. Larger values cut corners earlier (the plan's margin should cover the
+        cut); smaller ones make the unicycle slow down at every waypoint.
+    speed : float or None
+        Path: the target's speed along the path, m/s (``None``: the robot's own default,
+        ``RobotKind.follow_speed``).
+    leash : float
+        Path: the target waits while the robot is farther than this from it, m.
     """
 
+    follow: FollowMode = "path"
     acceptance_radius: float = 1.0
+    speed: float | None = None
+    leash: float = 1.0
 
     def __post_init__(self) -> None:
+        if self.follow not in ("path", "waypoints"):
+            raise ConfigError(
+                f"sequencer follow must be 'path' or 'waypoints', got {self.follow!r}"
+            )
+        FollowerConfig(speed=0.5 if self.speed is None else self.speed, leash=self.leash)
         if not (math.isfinite(self.acceptance_radius) and self.acceptance_radius > 0):
             raise ConfigError(
                 f"sequencer acceptance_radius must be a positive number of m, "
@@ -109,3 +127,18 @@ class WaypointSequencer:
         """The waypoint to track for a robot at ``position`` (m) at time ``t`` (s)."""
         self._index = next_index(self.path, self._index, position, self.config.acceptance_radius)
         return tuple(float(v) for v in self.path[self._index])
+
+
+def goal_source(
+    path: NDArray[np.float64] | Sequence[Sequence[float]],
+    config: SequencerConfig | None = None,
+    *,
+    speed: float = 0.5,
+) -> PathFollower | WaypointSequencer:
+    """The goal source ``config`` names for a plan: a :class:`PathFollower` (its speed
+    ``config.speed``, else ``speed`` m/s) or a :class:`WaypointSequencer`."""
+    cfg = config or SequencerConfig()
+    if cfg.follow == "waypoints":
+        return WaypointSequencer(path, cfg)
+    v = cfg.speed if cfg.speed is not None else speed
+    return PathFollower(path, FollowerConfig(speed=v, leash=cfg.leash))

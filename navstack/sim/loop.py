@@ -10,7 +10,7 @@ records it, integrates, and freezes its record into its result type (a :class:`R
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, Protocol, TypeVar, runtime_checkable
 
@@ -57,6 +57,26 @@ class ProgressSource(Protocol):
     @property
     def progress(self) -> int:
         """Index of the waypoint handed out by the last call."""
+        ...
+
+
+@runtime_checkable
+class Observer(Protocol):
+    """A goal source that is told, every tick, which obstacles the robot's sensor detected
+    (the navigator's obstacle memory)."""
+
+    def observe(self, obstacle_ids: Iterable[str]) -> None:
+        """The ids of the obstacles detected this tick."""
+        ...
+
+
+@runtime_checkable
+class MovingGoal(Protocol):
+    """A goal source whose goal moves (a path-following target): it tells its velocity, which a
+    robot's tracking law may use as the reference velocity."""
+
+    def goal_velocity(self) -> tuple[float, ...]:
+        """The goal's velocity at the last call, m/s."""
         ...
 
 
@@ -175,12 +195,16 @@ class Tick:
     nonfinite : str
         ``""``, or what was not finite (``"detection"``, ``"command"``): the loop ends the run
         with ``NUMERIC_ERROR`` before recording the tick.
+    sensed : sequence
+        What the sensor delivered this tick (robot-specific; :meth:`LoopRobot.obstacle_ids`
+        names the obstacles in it).
     """
 
     command: Any
     info: Any
     clearance: float
     nonfinite: str = ""
+    sensed: Sequence[Any] = ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -250,6 +274,10 @@ class LoopRobot(Protocol[S, R]):
 
     def advance(self, k: int, state: S, tick: Tick) -> S:
         """Integrate tick ``k``'s command over one period (with its disturbance)."""
+        ...
+
+    def obstacle_ids(self, tick: Tick) -> Iterable[str]:
+        """The ids of the obstacles in what the sensor delivered at ``tick``."""
         ...
 
     def finish(self, outcome: Outcome) -> R:
@@ -345,6 +373,7 @@ class Simulation(Generic[S, R]):
         # checked once: isinstance with a runtime protocol costs microseconds per call
         self._reports_progress = isinstance(self.goal_source, ProgressSource)
         self._judge = self.goal_source if isinstance(self.goal_source, EndJudge) else None
+        self._observer = self.goal_source if isinstance(self.goal_source, Observer) else None
         self._to_go = (
             self.goal_source.distance_to_go if isinstance(self.goal_source, StallMeasure) else None
         )
@@ -403,6 +432,8 @@ class Simulation(Generic[S, R]):
         tick = robot.tick(k, t, state, g, src)
         if tick.nonfinite:
             return self._numeric(tick.nonfinite)
+        if self._observer is not None:
+            self._observer.observe(robot.obstacle_ids(tick))
         final = src.final_goal
         goal_dist = math.dist(pos, final[: len(pos)]) if final is not None else math.nan
         robot.record(k, t, state, tick, g, goal_dist, index)

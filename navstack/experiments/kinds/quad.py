@@ -61,7 +61,9 @@ _PARAMS: dict[str, str] = {
     "preset": "limits preset, thesis_sim or qdrone (default: the scenario's)",
     "disturbance": "uniform, constant or none: how δ is drawn within α (default uniform)",
     "duration": "time limit, s (default: the scenario's)",
-    "acceptance_radius": "waypoint acceptance radius, m (default 1)",
+    "follow": "path (a target moving along the plan, default) or waypoints (the thesis's)",
+    "replan": "replan over the static map and sensed obstacles when blocked (default true)",
+    "acceptance_radius": "waypoint acceptance radius, m (default 1; follow: waypoints)",
     "unplanned": "map, none, or {placement: random, count, radius, margin, gap, speed, heading}",
     "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (default none)",
 }
@@ -69,7 +71,13 @@ _PARAMS: dict[str, str] = {
 
 def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
     P.check_keys(params, _PARAMS, where)
-    out: dict[str, Any] = {"disturbance": "uniform", "acceptance_radius": 1.0, "unplanned": "map"}
+    out: dict[str, Any] = {
+        "disturbance": "uniform",
+        "follow": "path",
+        "replan": True,
+        "acceptance_radius": 1.0,
+        "unplanned": "map",
+    }
     out.update(params)
     if "plant" in out and out["plant"] not in ("translational", "rigid"):
         where.key("plant").fail(f"expected translational or rigid, got {out['plant']!r}")
@@ -82,6 +90,9 @@ def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
         where.key("disturbance").fail(
             f"expected uniform, constant or none, got {out['disturbance']!r}"
         )
+    P.flag(out["replan"], where.key("replan"))
+    if out["follow"] not in ("path", "waypoints"):
+        where.key("follow").fail(f"expected path or waypoints, got {out['follow']!r}")
     for key in ("duration", "acceptance_radius"):
         if key in out:
             v = P.number(out[key], where.key(key))
@@ -158,6 +169,8 @@ def _sample(
     params: Mapping[str, Any], context: QuadContext, rng: np.random.Generator
 ) -> dict[str, Any]:
     out: dict[str, Any] = {
+        "follow": params["follow"],
+        "replan": params["replan"],
         "acceptance_radius": params["acceptance_radius"],
         "layer": context.run.layer,
     }
@@ -196,6 +209,7 @@ def _min_gap(static: World, placed: list[dict[str, Any]]) -> float:
 def _run(realised: Mapping[str, Any], context: QuadContext, seeds: TrialSeeds) -> dict[str, Any]:
     from navstack.mission import run_mission
     from navstack.sequencing import SequencerConfig
+    from navstack.sequencing.navigator import ReplanConfig
 
     spec = context.map
     u = realised["unplanned"]
@@ -215,7 +229,11 @@ def _run(realised: Mapping[str, Any], context: QuadContext, seeds: TrialSeeds) -
         context.planner,
         use_planner=context.planner is not None,
         planner_seed=seeds.planner,
-        sequencer=SequencerConfig(acceptance_radius=float(realised["acceptance_radius"])),
+        sequencer=SequencerConfig(
+            follow=realised.get("follow", "waypoints"),
+            acceptance_radius=float(realised["acceptance_radius"]),
+        ),
+        replan=ReplanConfig(enabled=bool(realised.get("replan", False))),
     )
     metrics = {**mission.metrics(), "layer": context.run.layer}
     return {

@@ -33,6 +33,7 @@ from navstack.robots.unicycle.assumptions import UnicycleAssumptions
 from navstack.robots.unicycle.laws import LAWS
 from navstack.robots.unicycle.scenario import LAYERS, RunSpec, thesis_disturbance
 from navstack.sequencing import SequencerConfig
+from navstack.sequencing.navigator import ReplanConfig
 from navstack.sim.faults import faults_from_mapping
 from navstack.sim.loop import SimConfig
 from navstack.world.fcl_world import World
@@ -56,7 +57,9 @@ _UNICYCLE_PARAMS: dict[str, str] = {
     "feedforward": "goal, target or none (default goal)",
     "guard": "discrete-time safety guard on (default true)",
     "hysteresis": "switch hysteresis, m (default 0.1)",
-    "acceptance_radius": "waypoint acceptance radius, m (default 1)",
+    "follow": "path (a target moving along the plan, default) or waypoints (the thesis's)",
+    "replan": "replan over the static map and sensed obstacles when blocked (default true)",
+    "acceptance_radius": "waypoint acceptance radius, m (default 1; follow: waypoints)",
     "start": "map, or random (uniform, valid, random heading)",
     "goal": "map, or random (uniform, valid)",
     "endpoint_clearance": "m beyond r a random start or goal keeps from obstacles (default 1)",
@@ -76,6 +79,8 @@ _DEFAULTS: dict[str, Any] = {
     "feedforward": "goal",
     "guard": True,
     "hysteresis": 0.1,
+    "follow": "path",
+    "replan": True,
     "acceptance_radius": 1.0,
     "start": "map",
     "goal": "map",
@@ -91,6 +96,9 @@ def _check_unicycle(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
     P.flag(out["use_planner"], where.key("use_planner"))
     P.flag(out["extend_duration"], where.key("extend_duration"))
     P.flag(out["guard"], where.key("guard"))
+    P.flag(out["replan"], where.key("replan"))
+    if out["follow"] not in ("path", "waypoints"):
+        where.key("follow").fail(f"expected path or waypoints, got {out['follow']!r}")
     for key in ("duration", "dt", "sensor_range", "acceptance_radius"):
         v = P.number(out[key], where.key(key))
         if v <= 0:
@@ -211,6 +219,8 @@ def _sample_unicycle(
         "feedforward",
         "guard",
         "hysteresis",
+        "follow",
+        "replan",
         "acceptance_radius",
     ):
         out[key] = params[key]
@@ -266,7 +276,11 @@ def _run_unicycle(
         context.planner,
         use_planner=context.planner is not None,
         planner_seed=seeds.planner,
-        sequencer=SequencerConfig(acceptance_radius=float(realised["acceptance_radius"])),
+        sequencer=SequencerConfig(
+            follow=realised.get("follow", "waypoints"),
+            acceptance_radius=float(realised["acceptance_radius"]),
+        ),
+        replan=ReplanConfig(enabled=bool(realised.get("replan", False))),
         extend_duration=bool(realised["extend_duration"]),
     )
     return {**mission.metrics(), "layer": run.layer}

@@ -74,6 +74,12 @@ class QuadKind:
             )
         return replace(run, **changes)
 
+    def follow_speed(self, run: QuadRunSpec) -> float:
+        """Three quarters of the preset's smallest velocity cut-off (1 m/s without one); the
+        tracking law gets the target's velocity as ṗ_g."""
+        v = run.model.v_max
+        return 0.75 * float(min(v)) if v is not None else 1.0
+
     def suggested_duration(self, run: QuadRunSpec, plan: PlanResult | None) -> QuadRunSpec:
         return run
 

@@ -20,7 +20,7 @@ With the translational model as the plant the two coincide.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol, TypeVar
 
@@ -38,7 +38,7 @@ from navstack.robots.quad.translational import (
     TranslationalModel,
     TranslationalState,
 )
-from navstack.sim.loop import GoalSource, Outcome, SimConfig, Simulation, Tick
+from navstack.sim.loop import GoalSource, MovingGoal, Outcome, SimConfig, Simulation, Tick
 from navstack.sim.status import ExitStatus
 
 Array = NDArray[np.float64]
@@ -204,6 +204,18 @@ class _Point:
         return self._ref(t)
 
 
+class _Moving:
+    """A goal moving at constant velocity over the tick (a path-following target)."""
+
+    moving = False  # the run still ends at the final goal
+
+    def __init__(self, position: Array, velocity: Array) -> None:
+        self.position, self.velocity = position, velocity
+
+    def __call__(self, t: float) -> Reference:
+        return Reference(self.position.copy(), self.velocity.copy(), np.zeros(3))
+
+
 class QuadLoop:
     """The quad-rotor's part of a tick (Fig 6.5).
 
@@ -257,6 +269,7 @@ class QuadLoop:
         self._mem = controller.initial_memory()
         self._anchor = config.sense == "flown" or plant.name == "translational"
         self._point: _Point | None = None
+        self._moving_goal: bool | None = None
         self._rec = {
             "t": np.zeros(n),
             "position": np.zeros((n, 3)),
@@ -283,6 +296,9 @@ class QuadLoop:
     def _reference(self, source: GoalSource, goal: tuple[float, ...]) -> ReferenceSource:
         if isinstance(source, TargetGoal):
             return source.reference
+        if self._moving_goal and isinstance(source, MovingGoal):  # ṗ_g of (5.4): its velocity
+            vel = np.array(source.goal_velocity(), dtype=np.float64)
+            return _Moving(np.array(goal, dtype=np.float64), vel)
         if self._point is None or self._point.goal != goal:
             self._point = _Point(goal)
         return self._point
@@ -291,6 +307,8 @@ class QuadLoop:
         self, k: int, t: float, state: Any, goal: tuple[float, ...], source: GoalSource
     ) -> Tick:
         p_b, v_b = self.plant.measure(state)
+        if self._moving_goal is None:  # checked once: a runtime protocol costs microseconds
+            self._moving_goal = isinstance(source, MovingGoal)
         reference = self._reference(source, goal)
         desired_here = self._m_state.position  # where the translational model says the body is
         if self._anchor:
@@ -308,7 +326,10 @@ class QuadLoop:
         if not bool(np.all(np.isfinite(u))):
             return Tick(None, None, math.nan, "command")
         clearance = self.sensor.clearance(p_b)
-        return Tick(u, (info, p_b, v_b, desired_here, p_s, v_s), clearance)
+        return Tick(u, (info, p_b, v_b, desired_here, p_s, v_s), clearance, sensed=cands)
+
+    def obstacle_ids(self, tick: Tick) -> Iterable[str]:
+        return {c.obstacle_id for c in tick.sensed if c.obstacle_id}
 
     def record(
         self,

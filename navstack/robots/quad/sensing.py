@@ -65,6 +65,8 @@ class Candidate:
         The obstacle's exact velocity at the time of sensing, m/s (zeros: static).
     moving : bool
         Whether the obstacle moves (then ``region`` stands where it is when sensed).
+    obstacle_id : str
+        Id of the obstacle (``""`` when unknown).
     """
 
     region: Region
@@ -72,6 +74,7 @@ class Candidate:
     origin: np.ndarray
     velocity: np.ndarray = field(default_factory=lambda: _ZERO3)  # shared, read-only
     moving: bool = False
+    obstacle_id: str = ""
 
 
 class QuadObstacleSensor:
@@ -110,9 +113,9 @@ class QuadObstacleSensor:
                 off = np.asarray(world.offset(oid), dtype=float)
                 region: Region = ShiftedRegion(self.regions[oid], off)
                 vel = np.asarray(world.velocity(oid), dtype=float)
-                seen[oid] = Candidate(region, c.distance, origin, vel, True)
+                seen[oid] = Candidate(region, c.distance, origin, vel, True, oid)
             else:
-                seen[oid] = Candidate(self.regions[oid], c.distance, origin)
+                seen[oid] = Candidate(self.regions[oid], c.distance, origin, obstacle_id=oid)
         return list(seen.values())
 
     @property

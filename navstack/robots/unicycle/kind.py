@@ -30,6 +30,10 @@ METRIC_COLUMNS = (
 )
 """The columns of a unicycle run's ``metrics.csv``."""
 
+FOLLOW_SPEED = 0.5
+"""Speed of the path-following target, m/s: below the saturation law's cruising speed toward a
+static goal (``k_x + α`` = 0.6 m/s), so the robot keeps up with it on open ground."""
+
 CRUISE_SPEED = 0.3
 """Speed at which a plan's length sets the time limit, m/s: half the cruising speed of the
 saturation law (2.25) toward a static goal (``k_x + α`` = 0.6 m/s), leaving room for detours."""
@@ -66,6 +70,9 @@ class UnicycleKind:
             closing_horizon=_pick(o, "closing_horizon", d.closing_horizon),
             sim=SimConfig(dt=_pick(o, "dt", d.sim.dt), duration=o.get("duration") or 120.0),
         )
+
+    def follow_speed(self, run: RunSpec) -> float:
+        return FOLLOW_SPEED
 
     def suggested_duration(self, run: RunSpec, plan: PlanResult | None) -> RunSpec:
         limit = max(run.sim.duration, suggested_duration(plan))

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 
@@ -89,7 +89,10 @@ class UnicycleLoop:
         )
         if not finite(cmd):
             return Tick(None, None, math.nan, "command")
-        return Tick(cmd, info, clearance)
+        return Tick(cmd, info, clearance, sensed=reading.detections)
+
+    def obstacle_ids(self, tick: Tick) -> Iterable[str]:
+        return {d.obstacle_id for d in tick.sensed}
 
     def record(
         self,

@@ -1,0 +1,84 @@
+"""Margins that adapt: plan with the preset's margin, then smaller ones when that is what
+stands between the robot and a path.
+
+A margin keeps the plan ``r + margin`` from the static obstacles so the controller follows it
+without switching, but a start or goal closer than that, or a passage narrower than
+``2 (r + margin)``, makes the query unplannable although a path with clearance ``r`` exists.
+:func:`plan_with_margins` tries ``margin``, ``margin / 2``, ``margin / 4`` and 0, in that order,
+and returns the first exact plan, its margin recorded in :attr:`PlanResult.margin` and the
+reasons the larger ones were refused in :attr:`PlanResult.margin_notes`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+
+from navstack.planning.config import PlannerConfig
+from navstack.planning.ompl_planner import PlanningError, ProgressCallback, plan
+from navstack.planning.types import PlanResult, PlanStatus
+from navstack.world.fcl_world import World
+
+
+def margins(config: PlannerConfig) -> list[float]:
+    """The margins to try, largest first, m."""
+    if not config.adapt_margin or config.margin == 0:
+        return [config.margin]
+    m = config.margin
+    return [m, m / 2, m / 4, 0.0]
+
+
+def plan_with_margins(
+    world: World,
+    start: Sequence[float],
+    goal: Sequence[float],
+    *,
+    radius: float,
+    config: PlannerConfig | None = None,
+    seed: int = 0,
+    progress: ProgressCallback | None = None,
+) -> PlanResult:
+    """:func:`~navstack.planning.ompl_planner.plan`, with the margin lowered where needed.
+
+    Parameters are those of :func:`~navstack.planning.ompl_planner.plan`. Each margin gets the
+    full time budget and the same seed.
+
+    Returns
+    -------
+    PlanResult
+        The first exact plan (``margin`` says which margin it keeps), else the last attempt's
+        result, with ``margin_notes`` naming what refused each larger margin.
+
+    Raises
+    ------
+    PlanningError
+        The start or the goal is invalid even with margin 0 (inside r of an obstacle, outside
+        the bounds); the message names which, the obstacle and the distance.
+    """
+    cfg = config or PlannerConfig()
+    notes: list[str] = []
+    last: PlanResult | None = None
+    tries = margins(cfg)
+    for i, m in enumerate(tries):
+        try:
+            res = plan(
+                world,
+                start,
+                goal,
+                radius=radius,
+                config=replace(cfg, margin=m),
+                seed=seed,
+                progress=progress,
+            )
+        except PlanningError as err:
+            if i == len(tries) - 1:
+                raise
+            notes.append(f"margin {m:g} m: {err}")
+            continue
+        res = replace(res, margin=m, margin_notes=tuple(notes))
+        if res.status is PlanStatus.EXACT:
+            return res
+        notes.append(f"margin {m:g} m: no exact path in {cfg.time_budget:g} s")
+        last = replace(res, margin_notes=tuple(notes))
+    assert last is not None
+    return last
