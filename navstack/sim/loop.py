@@ -24,6 +24,12 @@ S = TypeVar("S")
 R = TypeVar("R", covariant=True)
 
 
+def _inside(p: Sequence[float], bounds: tuple[Sequence[float], Sequence[float]]) -> bool:
+    """Whether ``p`` lies within the box ``bounds`` = (low, high), m (its faces included)."""
+    lo, hi = bounds
+    return all(a <= x <= b for x, a, b in zip(p, lo, hi, strict=False))
+
+
 def finite(values: Sequence[float]) -> bool:
     """Whether every value is a finite number (no NaN, no infinity)."""
     return all(math.isfinite(v) for v in values)
@@ -241,11 +247,14 @@ class Outcome:
 class LoopRobot(Protocol[S, R]):
     """A robot plugged into the loop: its model, sensor and controller behind five calls.
 
-    ``radius`` is the avoidance radius r, m. The robot draws its own random numbers from the
-    generator it was built with (the disturbance for the whole run first, then sensor noise).
+    ``radius`` is the avoidance radius r, m; ``bounds`` the map's ``(low, high)`` corners, m,
+    which the robot centre may not leave (``None``: unbounded). The robot draws its own random
+    numbers from the generator it was built with (the disturbance for the whole run first,
+    then sensor noise).
     """
 
     radius: float
+    bounds: tuple[tuple[float, ...], tuple[float, ...]] | None
 
     def position(self, state: S) -> tuple[float, ...]:
         """The measured position of ``state``, m (goal source, goal and stall checks)."""
@@ -374,6 +383,7 @@ class Simulation(Generic[S, R]):
         self._reports_progress = isinstance(self.goal_source, ProgressSource)
         self._judge = self.goal_source if isinstance(self.goal_source, EndJudge) else None
         self._observer = self.goal_source if isinstance(self.goal_source, Observer) else None
+        self._bounds = robot.bounds
         self._to_go = (
             self.goal_source.distance_to_go if isinstance(self.goal_source, StallMeasure) else None
         )
@@ -441,6 +451,8 @@ class Simulation(Generic[S, R]):
         clearance = tick.clearance
         if clearance <= 0.0:
             return self._end(ExitStatus.COLLISION)
+        if self._bounds is not None and not _inside(pos, self._bounds):
+            return self._end(ExitStatus.OUT_OF_BOUNDS)
         if clearance < robot.radius - cfg.violation_tolerance:
             self._violated = True
             if cfg.stop_on_violation:

@@ -57,12 +57,15 @@ class ExitStatus(enum.Enum):
     NUMERIC_ERROR = "numeric_error"
     """A NaN or infinite value appeared in the state, the goal, a detection or the command;
     the run stopped at that tick (``SimResult.numeric_tick``, ``SimResult.numeric_what``)."""
+    OUT_OF_BOUNDS = "out_of_bounds"
+    """The robot centre left the map's bounds (they constrain execution as well as the
+    planner); the run stops there."""
 
     @property
     def exit_code(self) -> int:
         """Process exit code for the CLI: 0 for ``REACHED_GOAL`` and ``ENDED``; 3 timeout,
         4 stalled, 5 collision or avoidance-region violation, 6 planner failure, 7 numeric
-        error."""
+        error, 9 out of the map's bounds."""
         codes = {
             "reached_goal": 0,
             "ended": 0,
@@ -70,5 +73,6 @@ class ExitStatus(enum.Enum):
             "stalled": 4,
             "planner_failed": 6,
             "numeric_error": 7,
+            "out_of_bounds": 9,
         }
         return codes.get(self.value, 5)

@@ -9,6 +9,7 @@ import math
 import os
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -150,7 +151,8 @@ def test_goal_holds_start_until_a_key_then_leads_by_one_metre() -> None:
 
 @pytest.mark.parametrize("end", [0.07, 0.29, 1.1, 2.7, 66.0, 123.45])
 def test_a_script_ends_on_the_tick_at_its_end_time(end: float) -> None:
-    res = run_script(_map(), KeyScript(presses=(KeyPress(0.0, "up"),), end=end))
+    big = replace(_map(), bounds_low=(-300.0, -300.0), bounds_high=(300.0, 300.0))
+    res = run_script(big, KeyScript(presses=(KeyPress(0.0, "up"),), end=end))
     assert res.ticks == round(end / 0.01) + 1
     assert float(res.t[-1]) == pytest.approx(end)
     text = format_key_script((KeyPress(1234.56789, "up"),), 12345.67)
@@ -500,3 +502,10 @@ def test_live_session_through_pyplot_replays_from_its_session_keys(tmp_path: Pat
     replay = run_script(load_map(TELEOP_MAP), script, teleop_run_spec(seed=4))
     assert replay.ticks == len(xy)
     assert np.allclose(replay.state[:, :2], xy, atol=1e-9)
+
+
+def test_driving_off_the_map_ends_the_run_out_of_bounds() -> None:
+    """The map's bounds constrain execution: "up" (+y) for 66 s leaves the map."""
+    res = run_script(_map(), KeyScript(presses=(KeyPress(0.0, "up"),), end=66.0))
+    assert res.status is ExitStatus.OUT_OF_BOUNDS and res.status.exit_code == 9
+    assert res.state[-1, 1] > 6.0 and res.t[-1] < 66.0  # "up" is +y; the map ends at y = 6

@@ -263,6 +263,8 @@ class QuadLoop:
         self.config = config
         self.dt = config.dt
         self.radius = controller.config.radius
+        lo, hi = sensor.world.bounds_low, sensor.world.bounds_high
+        self.bounds = (tuple(lo), tuple(hi)) if lo is not None and hi is not None else None
         self._deltas = disturbance.sample(rng, n)
         self._model = controller.model
         self._m_state = self._model.initial(np.asarray(start, dtype=float))

@@ -56,6 +56,8 @@ class UnicycleLoop:
         self.rng = rng
         self.dt = dt
         self.radius = controller.config.radius
+        lo, hi = world.bounds_low, world.bounds_high
+        self.bounds = (tuple(lo), tuple(hi)) if lo is not None and hi is not None else None
         self._deltas = disturbance.sample(rng, n)
         self._rec = SimResult.allocate(n, r=self.radius, dt=dt)
         self._memory = controller.initial_memory()
