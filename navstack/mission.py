@@ -155,17 +155,17 @@ def run_mission(
         return MissionResult(plan=result, sim=None, robot=kind.name)
     if extend_duration:
         run = kind.suggested_duration(run, result)
-    speed = kind.follow_speed(run)
+    follower = kind.follower(run)
     cfg = replan or ReplanConfig()
     if not cfg.enabled:
-        source = goal_source(result.path, sequencer, speed=speed)
+        source = goal_source(result.path, sequencer, follower=follower)
         return MissionResult(plan=result, sim=kind.simulate(spec, run, source), robot=kind.name)
     nav = Navigator(
         spec=spec,
         path=result.path,
         planner=planner or PlannerConfig(),
         sequencer=sequencer,
-        speed=speed,
+        follower=follower,
         seed=seed + 1,
         config=cfg,
     )

@@ -205,6 +205,16 @@ def write_plan(
     return written
 
 
+def _write_replans(p: Path, mission: MissionResult) -> Path:
+    """One row per replanning attempt: time, reason, outcome, new length, margin, memory."""
+    with p.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["t", "reason", "status", "length", "margin", "remembered"])
+        for r in mission.replans:
+            w.writerow([r.t, r.reason, r.status, json_ready(r.length), r.margin, r.remembered])
+    return p
+
+
 def _write_path(p: Path, plan: PlanResult) -> Path:
     axes = ("x", "y", "z")[: plan.path.shape[1]]
     with p.open("w", newline="") as fh:
@@ -226,7 +236,8 @@ def write_mission(
     """Write a plan-and-execute run into ``out``, the same layout for every robot.
 
     Files: ``metrics.json`` (the run's and the plan's metrics, the settings), ``ticks.csv``
-    (every tick, with the waypoint index), ``plan_path.csv``, and the robot's figures (the
+    (every tick, with the waypoint index), ``plan_path.csv``, ``replans.csv`` (one row per
+    replanning attempt, if any), and the robot's figures (the
     unicycle: ``path.png`` with tree, plan and driven path as thesis Fig 3.5,
     ``components.png`` as Fig 3.6, ``velocities.png``, ``lyapunov.png``, ``clearance.png``;
     the quad-rotor: ``path.png``, ``position.png``, ``motion.png``, ``lyapunov.png``). Files
@@ -259,6 +270,9 @@ def write_mission(
         written.append(_write_path(out / "plan_path.csv", plan))
     if sim is not None:
         written.append(_write_ticks(out / "ticks.csv", sim))
+    if mission.replans:
+        written.append(_write_replans(out / "replans.csv", mission))
     if not figures:
         return written
-    return written + _save(out, kind.mission_figures(spec, plan, sim))
+    replanned = [r.path for r in mission.replans if r.path.shape[0]]
+    return written + _save(out, kind.mission_figures(spec, plan, sim, replanned))

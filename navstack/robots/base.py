@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 if TYPE_CHECKING:
     from navstack.planning.types import PlanResult
+    from navstack.sequencing.follower import FollowerConfig
     from navstack.sim.loop import GoalSource, RunResult
     from navstack.world.spec import MapSpec
 
@@ -53,8 +54,8 @@ class RobotKind(Protocol):
         the robot's defaults; ``law`` picks one law)."""
         ...
 
-    def follow_speed(self, run: Any) -> float:
-        """The default speed of a path-following target for this robot, m/s."""
+    def follower(self, run: Any) -> FollowerConfig:
+        """Its path-following target's settings (speed, leash, deceleration to the goal)."""
         ...
 
     def suggested_duration(self, run: Any, plan: PlanResult | None) -> Any:
@@ -88,9 +89,14 @@ class RobotKind(Protocol):
         ...
 
     def mission_figures(
-        self, spec: MapSpec, plan: PlanResult | None, sim: Any | None
+        self,
+        spec: MapSpec,
+        plan: PlanResult | None,
+        sim: Any | None,
+        replans: Sequence[Any] = (),
     ) -> dict[str, Any]:
-        """Its figures of one plan-and-execute run (file name -> matplotlib figure)."""
+        """Its figures of one plan-and-execute run (file name -> matplotlib figure); ``replans``
+        are the paths replanning found, shape (n, dim) each."""
         ...
 
 

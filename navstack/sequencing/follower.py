@@ -39,16 +39,22 @@ class FollowerConfig:
         How far ahead of the target, along the path, the robot's projection is searched, m
         (the target never jumps back, nor past this window: a path that doubles back on
         itself is followed in order).
+    decel : float
+        The target slows toward the goal so that it could stop there at this deceleration,
+        m/s²: its speed is ``min(speed, sqrt(2 decel (L - s)))`` with ``L - s`` the path
+        left (``inf``: no slowing; a robot with inertia needs it to stop at the goal).
     """
 
     speed: float = 0.5
     leash: float = 1.0
     window: float = 3.0
+    decel: float = math.inf
 
     def __post_init__(self) -> None:
-        for n in ("speed", "leash", "window"):
+        for n in ("speed", "leash", "window", "decel"):
             v = getattr(self, n)
-            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
+            ok = isinstance(v, int | float) and v > 0 and (math.isfinite(v) or n == "decel")
+            if not ok:
                 raise ConfigError(f"follower {n} must be a positive number, got {v!r}")
 
 
@@ -152,9 +158,10 @@ class PathFollower:
         here = np.asarray(position[: self.path.shape[1]], dtype=float)
         self._velocity = np.zeros(self.path.shape[1])
         if float(np.linalg.norm(self.point(s) - here)) <= cfg.leash and s < self.length:
-            s = min(s + cfg.speed * dt, self.length)
+            v = min(cfg.speed, math.sqrt(2.0 * cfg.decel * (self.length - s)))
+            s = min(s + v * dt, self.length)
             if s < self.length:
-                self._velocity = cfg.speed * self._tangent(s)
+                self._velocity = v * self._tangent(s)
         self._s = s
         return tuple(float(v) for v in self.point(s))
 

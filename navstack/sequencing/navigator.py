@@ -32,7 +32,7 @@ from navstack.planning.config import PlannerConfig
 from navstack.planning.margins import plan_with_margins
 from navstack.planning.ompl_planner import PlanningError, path_is_valid
 from navstack.planning.types import PlanStatus
-from navstack.sequencing.follower import PathFollower
+from navstack.sequencing.follower import FollowerConfig, PathFollower
 from navstack.sequencing.waypoints import SequencerConfig, WaypointSequencer, goal_source
 from navstack.world.fcl_world import World
 from navstack.world.shapes import Obstacle
@@ -115,8 +115,8 @@ class Navigator:
         How to replan (the first plan's settings).
     sequencer : SequencerConfig, optional
         How a plan becomes goals.
-    speed : float
-        The robot's path-following speed, m/s (when ``sequencer.speed`` is not set).
+    follower : FollowerConfig, optional
+        The robot's path-following settings (``sequencer.speed``, ``.leash`` take precedence).
     seed : int
         OMPL's seed for the first replan (each further one adds 1).
     config : ReplanConfig, optional
@@ -130,14 +130,14 @@ class Navigator:
         path: NDArray[np.float64],
         planner: PlannerConfig,
         sequencer: SequencerConfig | None = None,
-        speed: float = 0.5,
+        follower: FollowerConfig | None = None,
         seed: int = 0,
         config: ReplanConfig | None = None,
     ) -> None:
         self.spec = spec
         self.planner = planner
         self.sequencer = sequencer or SequencerConfig()
-        self.speed = speed
+        self.follower = follower
         self.seed = seed
         self.config = config or ReplanConfig()
         self._static_ids = {ob.id for ob in spec.obstacles}
@@ -148,7 +148,7 @@ class Navigator:
         self._memory_world: World | None = None
         self._dirty = False
         self._source: PathFollower | WaypointSequencer = goal_source(
-            path, self.sequencer, speed=speed
+            path, self.sequencer, follower=follower
         )
         self._hist: list[tuple[float, float]] = []
         self._index_offset = 0
@@ -269,7 +269,7 @@ class Navigator:
         )
         if ok:
             self._index_offset += self._source.progress
-            self._source = goal_source(res.path, self.sequencer, speed=self.speed)
+            self._source = goal_source(res.path, self.sequencer, follower=self.follower)
 
     def _record(
         self,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -29,7 +29,7 @@ class SequencerConfig:
         cut); smaller ones make the unicycle slow down at every waypoint.
     speed : float or None
         Path: the target's speed along the path, m/s (``None``: the robot's own default,
-        ``RobotKind.follow_speed``).
+        ``RobotKind.follower``).
     leash : float
         Path: the target waits while the robot is farther than this from it, m.
     """
@@ -133,12 +133,14 @@ def goal_source(
     path: NDArray[np.float64] | Sequence[Sequence[float]],
     config: SequencerConfig | None = None,
     *,
-    speed: float = 0.5,
+    follower: FollowerConfig | None = None,
 ) -> PathFollower | WaypointSequencer:
-    """The goal source ``config`` names for a plan: a :class:`PathFollower` (its speed
-    ``config.speed``, else ``speed`` m/s) or a :class:`WaypointSequencer`."""
+    """The goal source ``config`` names for a plan: a :class:`PathFollower` (the robot's
+    ``follower`` settings, with ``config.speed`` and ``config.leash`` in place of its own) or a
+    :class:`WaypointSequencer`."""
     cfg = config or SequencerConfig()
     if cfg.follow == "waypoints":
         return WaypointSequencer(path, cfg)
-    v = cfg.speed if cfg.speed is not None else speed
-    return PathFollower(path, FollowerConfig(speed=v, leash=cfg.leash))
+    base = follower or FollowerConfig()
+    speed = cfg.speed if cfg.speed is not None else base.speed
+    return PathFollower(path, replace(base, speed=speed, leash=cfg.leash))

@@ -12,9 +12,13 @@ Artists carry gids: ``"tree"``, ``"plan"``, ``"plan:raw"``, ``"path:<label>"``,
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
+import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
 from navstack.planning.types import PlanResult
@@ -36,11 +40,20 @@ TREE_COLOR = "0.8"
 PLAN_COLOR = "black"
 """Colour of the planned path (dotted)."""
 REFERENCE_COLOR = "tab:orange"
+
+REPLAN_COLOR = "tab:purple"
+"""Colour of the paths found by replanning."""
 """Colour of the waypoint reference in the components figure (dotted)."""
 
 
-def plan_figure(spec: MapSpec, plan: PlanResult, run: SimResult | None = None) -> Figure:
-    """The map, the planner's tree, the plan and (optionally) the driven path.
+def plan_figure(
+    spec: MapSpec,
+    plan: PlanResult,
+    run: SimResult | None = None,
+    replans: Sequence[NDArray[np.float64]] = (),
+) -> Figure:
+    """The map, the planner's tree, the plan, the replanned paths and (optionally) the driven
+    path.
 
     Parameters
     ----------
@@ -50,6 +63,8 @@ def plan_figure(spec: MapSpec, plan: PlanResult, run: SimResult | None = None) -
         The plan, with its tree.
     run : SimResult, optional
         The execution of the plan.
+    replans : sequence of ndarray, shape (n, 2)
+        The paths found by replanning during the run, in order.
 
     Returns
     -------
@@ -98,6 +113,30 @@ def plan_figure(spec: MapSpec, plan: PlanResult, run: SimResult | None = None) -
             label=f"plan ({plan.status.value}, {plan.length:.1f} m)",
         ),
     ]
+    for i, path in enumerate(replans):
+        ax.plot(
+            path[:, 0],
+            path[:, 1],
+            color=REPLAN_COLOR,
+            linewidth=1.0,
+            linestyle="--",
+            marker="s",
+            markersize=2.5,
+            gid=f"replan:{i}",
+            zorder=2,
+        )
+    if replans:
+        handles.append(
+            Line2D(
+                [],
+                [],
+                color=REPLAN_COLOR,
+                linestyle="--",
+                marker="s",
+                markersize=2.5,
+                label=f"replanned ({len(replans)})",
+            )
+        )
     if run is not None:
         draw_run_path(ax, "run", run, PATH_COLORS[0], f"driven: {outcome_text(run)}")
         handles.insert(0, next(h for h in ax.get_lines() if h.get_gid() == "path:run"))

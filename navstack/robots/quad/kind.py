@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -11,6 +11,7 @@ from navstack.planning.types import PlanResult
 from navstack.robots.quad.assumptions import check_quad
 from navstack.robots.quad.result import QuadResult
 from navstack.robots.quad.scenario import QUAD_LAYERS, QUAD_SCENARIOS, QuadRunSpec, run_quad
+from navstack.sequencing.follower import FollowerConfig
 from navstack.sim.loop import GoalSource
 from navstack.world.spec import MapSpec
 
@@ -74,11 +75,13 @@ class QuadKind:
             )
         return replace(run, **changes)
 
-    def follow_speed(self, run: QuadRunSpec) -> float:
-        """Three quarters of the preset's smallest velocity cut-off (1 m/s without one); the
-        tracking law gets the target's velocity as ṗ_g."""
-        v = run.model.v_max
-        return 0.75 * float(min(v)) if v is not None else 1.0
+    def follower(self, run: QuadRunSpec) -> FollowerConfig:
+        """Speed three quarters of the preset's smallest velocity cut-off (1 m/s without one);
+        the target slows to the goal at half the braking the disturbance leaves,
+        ``(min_i u_i,max - α_max) / 2``. The tracking law gets its velocity as ṗ_g of (5.4)."""
+        m = run.model
+        speed = 0.75 * float(min(m.v_max)) if m.v_max is not None else 1.0
+        return FollowerConfig(speed=speed, decel=0.5 * (min(m.u_max) - m.alpha_max))
 
     def suggested_duration(self, run: QuadRunSpec, plan: PlanResult | None) -> QuadRunSpec:
         return run
@@ -114,6 +117,10 @@ class QuadKind:
         return {}  # no 3-D plan figure yet
 
     def mission_figures(
-        self, spec: MapSpec, plan: PlanResult | None, sim: Any | None
+        self,
+        spec: MapSpec,
+        plan: PlanResult | None,
+        sim: Any | None,
+        replans: Sequence[Any] = (),
     ) -> dict[str, Any]:
         return self.run_figures(spec, {"run": sim}) if sim is not None else {}

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -12,6 +12,7 @@ from navstack.robots.unicycle.assumptions import check_unicycle
 from navstack.robots.unicycle.laws import LAWS
 from navstack.robots.unicycle.result import SimResult
 from navstack.robots.unicycle.scenario import LAYERS, RunSpec, run_unicycle
+from navstack.sequencing.follower import FollowerConfig
 from navstack.sim.faults import FaultConfig
 from navstack.sim.loop import GoalSource, SimConfig
 from navstack.world.spec import MapSpec
@@ -71,8 +72,8 @@ class UnicycleKind:
             sim=SimConfig(dt=_pick(o, "dt", d.sim.dt), duration=o.get("duration") or 120.0),
         )
 
-    def follow_speed(self, run: RunSpec) -> float:
-        return FOLLOW_SPEED
+    def follower(self, run: RunSpec) -> FollowerConfig:
+        return FollowerConfig(speed=FOLLOW_SPEED)  # kinematic: stops within a tick
 
     def suggested_duration(self, run: RunSpec, plan: PlanResult | None) -> RunSpec:
         limit = max(run.sim.duration, suggested_duration(plan))
@@ -110,14 +111,18 @@ class UnicycleKind:
         return {"plan.png": viz.plan_figure(spec, plan)}
 
     def mission_figures(
-        self, spec: MapSpec, plan: PlanResult | None, sim: Any | None
+        self,
+        spec: MapSpec,
+        plan: PlanResult | None,
+        sim: Any | None,
+        replans: Sequence[Any] = (),
     ) -> dict[str, Any]:
         from navstack import viz  # plotting only at the edge
         from navstack.robots.unicycle import figures
 
         figs: dict[str, Any] = {}
         if plan is not None:
-            figs["path.png"] = viz.plan_figure(spec, plan, sim)
+            figs["path.png"] = viz.plan_figure(spec, plan, sim, replans)
         elif sim is not None:
             figs["path.png"] = figures.path_figure(spec, {"run": sim})
         if sim is not None:
