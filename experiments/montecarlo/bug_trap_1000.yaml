@@ -1,5 +1,6 @@
 # Thesis Fig 3.5/3.6 as a Monte Carlo study: 1,000 Bug Trap missions (RRT over the static
-# walls, the waypoint sequencer, the input-disturbance-and-saturation law (2.25)), each with
+# walls, path following along the plan with replanning round the sensed obstacles, the
+# input-disturbance-and-saturation law (2.25)), each with
 # its own five unplanned obstacles placed at random (valid: clear of the walls and of each
 # other, not within r + 0.5 m of the start or the goal), its own disturbance bound drawn
 # within the thesis's alpha = 0.03 and its own disturbance realisation and planner seed.

@@ -12,5 +12,7 @@ scenarios: [maps/bug_trap.yaml]
 laws: [saturation, sensor_noise]
 planners: [rrt, none]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   disturbance_bound: {uniform: [0.0, 0.06]}
   unplanned: {placement: random, count: 5, radius: {uniform: [0.5, 0.8]}}

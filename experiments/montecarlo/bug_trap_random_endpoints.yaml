@@ -10,6 +10,8 @@ scenarios: [maps/bug_trap.yaml]
 laws: [saturation]
 planners: [rrt]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   start: random
   goal: random
   disturbance_bound: {uniform: [0.0, 0.03]}

@@ -15,6 +15,8 @@ laws: [saturation]
 planners: [rrt]
 layers: [shared, apf, dwa, cbf]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   dt: 0.02
   duration: 120.0
   extend_duration: true

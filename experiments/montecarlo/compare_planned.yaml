@@ -17,6 +17,8 @@ laws: [saturation]
 planners: [rrt]
 layers: [shared, apf, dwa, cbf]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   dt: 0.02
   duration: 120.0             # s, lengthened for long plans (length / 0.3 m/s)
   extend_duration: true

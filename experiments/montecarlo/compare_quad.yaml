@@ -19,6 +19,8 @@ laws: [chapter5]
 planners: [none]
 layers: [shared, apf, cbf]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   plant: translational
   disturbance: uniform
   unplanned: map

@@ -13,6 +13,8 @@ laws: [chapter5]
 planners: [none]
 layers: [shared, apf, cbf]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   plant: translational
   disturbance: uniform
   unplanned: {placement: random, count: 3, radius: {uniform: [0.08, 0.2]}, margin: 0.3, gap: 0.5}

@@ -30,6 +30,8 @@ laws: [saturation]
 planners: [none]
 layers: [shared, apf, dwa, cbf]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   dt: 0.02
   duration: 120.0             # s
   disturbance_bound: {uniform: [0.0, 0.03]}

@@ -13,6 +13,8 @@ scenarios: [maps/fig6_3.yaml]
 laws: [chapter5]
 planners: [none]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   faults:
     choice:
       - {dropout: 2, dropout_hold: true}

@@ -13,6 +13,8 @@ scenarios: [maps/obstacle_field.yaml]
 laws: [saturation]
 planners: [none]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   duration: 90
   sensor_noise: 0.035
   faults:

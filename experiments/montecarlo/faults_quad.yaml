@@ -16,6 +16,8 @@ scenarios: [maps/fig6_3.yaml]
 laws: [chapter5]
 planners: [none]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   faults:
     choice:
       - {}

@@ -13,6 +13,8 @@ scenarios: [maps/moving_field.yaml]
 laws: [saturation]
 planners: [rrt]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   unplanned:
     placement: random
     count: 8

@@ -14,6 +14,8 @@ scenarios: [maps/fig6_7.yaml]
 laws: [chapter5]
 planners: [none, rrt]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   plant: translational
   disturbance: uniform
   unplanned: {placement: random, count: 3, radius: {uniform: [0.08, 0.2]}, margin: 0.3}

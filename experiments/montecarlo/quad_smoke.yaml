@@ -8,4 +8,6 @@ scenarios: [maps/fig6_3.yaml]
 laws: [chapter5]
 planners: [none, rrt]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   unplanned: {placement: random, count: 2, radius: {uniform: [0.5, 1.0]}}

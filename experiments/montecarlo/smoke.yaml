@@ -12,6 +12,8 @@ scenarios: [maps/bug_trap.yaml]
 laws: [saturation, sensor_noise]
 planners: [rrt, none]
 params:
+  follow: waypoints           # the study as committed: one plan, waypoint by waypoint
+  replan: false
   duration: 30.0
   extend_duration: false
   disturbance_bound: {uniform: [0.0, 0.03]}

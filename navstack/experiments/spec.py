@@ -178,6 +178,17 @@ def _resolve(path: str, base: Path, where: Where) -> str:
     where.fail(f"no such map file {path!r}")
 
 
+_UNHASHED = (("follow", "waypoints"), ("replan", False))
+"""Parameters left out of the spec hash at these values: the one plan followed waypoint by
+waypoint, the behaviour before path following and replanning existed. A committed spec that
+sets them keeps the hash (and the trials) of its committed report."""
+
+
+def _hashed(params: dict[str, Any]) -> dict[str, Any]:
+    """``params`` without the :data:`_UNHASHED` entries."""
+    return {k: v for k, v in params.items() if (k, v) not in _UNHASHED}
+
+
 def parse_spec(data: object, source: str = "<memory>", base: Path | None = None) -> MonteCarloSpec:
     """A :class:`MonteCarloSpec` from loaded YAML ``data``.
 
@@ -255,7 +266,7 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
                     layers=len(layers),
                 )
             )
-            prints.append([label, law, planner, cell_params, kind.fingerprint(context)])
+            prints.append([label, law, planner, _hashed(cell_params), kind.fingerprint(context)])
     document = {
         "name": name,
         "description": description,

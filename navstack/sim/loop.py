@@ -24,10 +24,12 @@ S = TypeVar("S")
 R = TypeVar("R", covariant=True)
 
 
-def _inside(p: Sequence[float], bounds: tuple[Sequence[float], Sequence[float]]) -> bool:
-    """Whether ``p`` lies within the box ``bounds`` = (low, high), m (its faces included)."""
+def _inside(
+    p: Sequence[float], bounds: tuple[Sequence[float], Sequence[float]], tol: float
+) -> bool:
+    """Whether ``p`` lies within the box ``bounds`` = (low, high) grown by ``tol``, m."""
     lo, hi = bounds
-    return all(a <= x <= b for x, a, b in zip(p, lo, hi, strict=False))
+    return all(a - tol <= x <= b + tol for x, a, b in zip(p, lo, hi, strict=False))
 
 
 def finite(values: Sequence[float]) -> bool:
@@ -451,7 +453,7 @@ class Simulation(Generic[S, R]):
         clearance = tick.clearance
         if clearance <= 0.0:
             return self._end(ExitStatus.COLLISION)
-        if self._bounds is not None and not _inside(pos, self._bounds):
+        if self._bounds is not None and not _inside(pos, self._bounds, cfg.violation_tolerance):
             return self._end(ExitStatus.OUT_OF_BOUNDS)
         if clearance < robot.radius - cfg.violation_tolerance:
             self._violated = True

@@ -6,6 +6,7 @@ import os
 from pathlib import Path
 
 from navstack.experiments.backends import DaskBackend, ProcessPoolBackend
+from navstack.experiments.runner import worker_ready
 
 
 def _listening_inodes() -> dict[str, str]:
@@ -44,7 +45,7 @@ def _children(pid: int) -> list[int]:
 
 
 def test_the_process_pool_opens_no_listening_socket() -> None:
-    with ProcessPoolBackend(2):
+    with ProcessPoolBackend(2, worker_ready):
         pids = [os.getpid(), *_children(os.getpid())]
         assert len(pids) >= 3  # the two workers are up
         listening = _listening_inodes()

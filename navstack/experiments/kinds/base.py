@@ -43,6 +43,7 @@ import numpy as np
 from navstack.experiments import params as P
 from navstack.experiments.params import Where
 from navstack.experiments.seeding import TrialSeeds
+from navstack.planning.config import PlannerConfig
 from navstack.world.fcl_world import World
 from navstack.world.motion import ConstantVelocity, Motion
 from navstack.world.spec import MapSpec
@@ -180,6 +181,17 @@ def placed_motion(placed: object) -> dict[str, Motion]:
         for o in placed
         if any(float(x) != 0.0 for x in o.get("velocity", ()))
     }
+
+
+def planner_fingerprint(config: PlannerConfig | None) -> dict[str, Any] | None:
+    """A planner preset as JSON-ready data for a spec hash, without ``adapt_margin`` (lowering
+    the margin only changes a trial whose plan fails at the preset's margin: the committed
+    studies had none, and keep their hashes)."""
+    if config is None:
+        return None
+    d = asdict(config)
+    d.pop("adapt_margin", None)
+    return d
 
 
 def map_fingerprint(spec: MapSpec) -> dict[str, Any]:

@@ -40,6 +40,7 @@ from navstack.experiments.kinds.base import (
     moving_reason,
     place_unplanned,
     placed_motion,
+    planner_fingerprint,
 )
 from navstack.experiments.params import Where
 from navstack.experiments.seeding import TrialSeeds
@@ -161,7 +162,7 @@ def _fingerprint(context: QuadContext) -> object:
     return {
         "map": map_fingerprint(context.map),
         "run": {k: (list(v) if isinstance(v, tuple) else v) for k, v in run.items()},
-        "planner": None if context.planner is None else asdict(context.planner),
+        "planner": planner_fingerprint(context.planner),
     }
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -22,6 +22,7 @@ from navstack.experiments.kinds.base import (
     moving_reason,
     place_unplanned,
     placed_motion,
+    planner_fingerprint,
 )
 from navstack.experiments.params import Where
 from navstack.experiments.seeding import TrialSeeds
@@ -168,7 +169,7 @@ def _fingerprint_unicycle(context: UnicycleContext) -> object:
     return {
         "map": map_fingerprint(context.map),
         "law": context.law,
-        "planner": None if context.planner is None else asdict(context.planner),
+        "planner": planner_fingerprint(context.planner),
     }
 
 

@@ -11,6 +11,7 @@ from navstack.cli import main
 from navstack.mission import planner_world, run_mission
 from navstack.planning import load_preset, path_is_valid
 from navstack.robots.quad.scenario import scenario
+from navstack.sequencing import SequencerConfig
 from navstack.sim.status import ExitStatus
 
 MAPS = Path(__file__).resolve().parents[3] / "maps"
@@ -19,7 +20,8 @@ MAPS = Path(__file__).resolve().parents[3] / "maps"
 @pytest.mark.parametrize("seed", range(3))
 def test_fig6_3_planned_and_flown_safely(seed: int) -> None:
     spec, run = scenario("fig6_3", seed=seed)
-    mission = run_mission(spec, run, load_preset("rrt"))
+    waypoints = SequencerConfig(follow="waypoints")  # the thesis's: one vertex at a time
+    mission = run_mission(spec, run, load_preset("rrt"), sequencer=waypoints)
     assert mission.plan is not None and mission.plan.solved
     assert mission.plan.path.shape[1] == 3
     assert path_is_valid(planner_world(spec), mission.plan.path, spec.robot_radius + 0.25)
@@ -52,3 +54,22 @@ def test_cli_runs_a_3d_map_with_the_quad(
     assert "the unicycle needs a 2-D map" in capsys.readouterr().err
     assert main(["run", str(MAPS / "fig6_6.yaml")]) == 2  # a moving target is not planned for
     assert "--no-plan" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("seed", range(2))
+def test_fig6_3_path_following_keeps_to_the_plan(seed: int) -> None:
+    """The default: a target along the plan, its velocity the tracking law's ṗ_g; the flight
+    stays near the plan's segments and arrives."""
+    spec, run = scenario("fig6_3", seed=seed)
+    mission = run_mission(spec, run, load_preset("rrt"))
+    sim, plan = mission.sim, mission.plan
+    assert sim is not None and plan is not None
+    assert sim.status is ExitStatus.REACHED_GOAL
+    assert sim.metrics().min_clearance_minus_r >= -1e-3
+    # the references handed out lie on the plan's segments (not only at its vertices)
+    from navstack.sequencing import PathFollower
+
+    follower = PathFollower(plan.path)
+    for p in sim.reference[:: max(1, sim.ticks // 50)]:
+        s = follower.project(p, 0.0, follower.length)
+        assert np.linalg.norm(follower.point(s) - p) < 1e-6

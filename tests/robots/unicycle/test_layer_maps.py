@@ -58,7 +58,8 @@ from navstack.robots.unicycle.model import Unicycle, UnicycleState
 from navstack.robots.unicycle.result import SimResult
 from navstack.robots.unicycle.scenario import RunSpec, run_unicycle, thesis_disturbance
 from navstack.sensors import RangeSensor
-from navstack.sequencing import WaypointSequencer
+from navstack.sequencing import SequencerConfig, WaypointSequencer
+from navstack.sequencing.navigator import ReplanConfig
 from navstack.sim.loop import SimConfig
 from navstack.world import World
 from navstack.world.mapfile import load_map
@@ -72,8 +73,13 @@ def _map(name: str) -> MapSpec:
 
 
 def _mission(layer: str, seed: int) -> SimResult:
-    mission = run_mission(
-        _map("bug_trap"), RunSpec(seed=seed, layer=layer), load_preset("rrt"), extend_duration=True
+    mission = run_mission(  # behind the thesis's plan, handed over waypoint by waypoint
+        _map("bug_trap"),
+        RunSpec(seed=seed, layer=layer),
+        load_preset("rrt"),
+        extend_duration=True,
+        sequencer=SequencerConfig(follow="waypoints"),
+        replan=ReplanConfig(enabled=False),
     )
     assert mission.plan is not None and mission.plan.solved and mission.sim is not None
     return mission.sim
