@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from navstack.experiments.report import VIOLATION_TOLERANCE, wilson_interval
+from navstack.experiments.report import is_violation, row_clearance, wilson_interval
 from navstack.sim.faults import FAULT_NAMES
 
 __all__ = ["FAULT_HEADER", "FaultStats", "fault_table", "row_faults", "summarize_faults"]
@@ -107,10 +107,7 @@ def _name_size(faults: Mapping[str, float]) -> tuple[str, float]:
 
 
 def _violation(row: Mapping[str, Any]) -> bool:
-    if row["status"] in ("avoidance_violation", "collision"):
-        return True
-    m = row.get("min_clearance_minus_r")
-    return m is not None and float(m) < -VIOLATION_TOLERANCE
+    return is_violation(row)
 
 
 def summarize_faults(rows: Sequence[Mapping[str, Any]]) -> list[FaultStats]:
@@ -137,11 +134,7 @@ def summarize_faults(rows: Sequence[Mapping[str, Any]]) -> list[FaultStats]:
         ran = [m for m in members if m["status"] != "error"]
         bad = [m for m in ran if _violation(m)]
         ok = [m for m in ran if m["status"] == "reached_goal"]
-        vals = [
-            float(m["min_clearance_minus_r"])
-            for m in ran
-            if m.get("min_clearance_minus_r") is not None
-        ]
+        vals = [c for m in ran if (c := row_clearance(m)) is not None]
         v_lo, v_hi = wilson_interval(len(bad), len(ran))
         s_lo, s_hi = wilson_interval(len(ok), len(ran))
         out.append(

@@ -14,6 +14,7 @@ turns those into a :class:`Report` (blocks of headings, text, tables and figures
 from __future__ import annotations
 
 import html
+import json
 import math
 import re
 from collections import Counter
@@ -145,11 +146,44 @@ def _floats(rows: Iterable[Mapping[str, Any]], key: str) -> NDArray[np.float64]:
     return np.array([float(v) for v in vals if v is not None and math.isfinite(float(v))])
 
 
-def _is_violation(row: Mapping[str, Any]) -> bool:
+def row_clearance(row: Mapping[str, Any]) -> float | None:
+    """A trial row's min clearance minus r, m; ``-inf`` when it was not finite; ``None`` when
+    the trial measured none (nothing was executed).
+
+    SQLite stores a NaN as NULL, so a NULL column is looked up in the row's ``metrics`` JSON,
+    which keeps NaN and inf: a clearance the trial measured but that is not a finite number is
+    never counted as safe.
+    """
+    m = row.get("min_clearance_minus_r")
+    if m is None:
+        text = row.get("metrics")
+        try:
+            metrics = json.loads(text) if isinstance(text, str) else text
+        except ValueError:
+            metrics = None
+        if not isinstance(metrics, Mapping) or "min_clearance_minus_r" not in metrics:
+            return None
+        m = metrics["min_clearance_minus_r"]
+        if m is None:
+            return -math.inf
+    try:
+        value = float(m)
+    except (TypeError, ValueError):
+        return -math.inf
+    return value if math.isfinite(value) else -math.inf
+
+
+def is_violation(row: Mapping[str, Any]) -> bool:
+    """Whether a trial entered an avoidance region: status ``avoidance_violation`` or
+    ``collision``, or a min clearance minus r below -:data:`VIOLATION_TOLERANCE` or not
+    finite (see :func:`row_clearance`)."""
     if row["status"] in ("avoidance_violation", "collision"):
         return True
-    m = row.get("min_clearance_minus_r")
-    return m is not None and float(m) < -VIOLATION_TOLERANCE
+    m = row_clearance(row)
+    return m is not None and m < -VIOLATION_TOLERANCE
+
+
+_is_violation = is_violation
 
 
 def group_key(
@@ -201,8 +235,8 @@ def _stats(key: tuple[str, str, str, str, str, bool], rows: list[Mapping[str, An
     ok = [r for r in ran if r["status"] == "reached_goal"]
     lo, hi = wilson_interval(len(ok), len(ran))
     bad = [r for r in ran if _is_violation(r)]
-    with_c = [r for r in ran if r.get("min_clearance_minus_r") is not None]
-    worst = min(with_c, key=lambda r: float(r["min_clearance_minus_r"]), default=None)
+    with_c = [(c, r) for r in ran if (c := row_clearance(r)) is not None]
+    worst_c, worst = min(with_c, key=lambda cr: cr[0], default=(math.nan, None))
     violating = tuple(
         {
             "trial_index": int(r["trial_index"]),
@@ -239,8 +273,8 @@ def _stats(key: tuple[str, str, str, str, str, bool], rows: list[Mapping[str, An
         success_high=hi,
         collisions=statuses.get("collision", 0),
         violations=len(bad),
-        worst_clearance_minus_r=float(worst["min_clearance_minus_r"]) if worst else math.nan,
-        worst_trial=int(worst["trial_index"]) if worst else -1,
+        worst_clearance_minus_r=worst_c,
+        worst_trial=int(worst["trial_index"]) if worst is not None else -1,
         violating=violating,
         samples=samples,
     )
@@ -331,7 +365,9 @@ def _md_cell(value: object) -> str:
 
 
 def _fmt(x: float, digits: int = 3, scale: float = 1.0) -> str:
-    return "–" if not math.isfinite(x) else f"{x * scale:.{digits}f}"
+    if math.isnan(x):
+        return "–"
+    return "not finite" if math.isinf(x) else f"{x * scale:.{digits}f}"
 
 
 def _median_iqr(a: NDArray[np.float64], scale: float = 1.0, digits: int = 1) -> str:
@@ -420,7 +456,7 @@ def claim_text(groups: Sequence[GroupStats]) -> str:
     inside = [g for g in groups if g.within]
     n = sum(g.ran for g in inside)
     v = sum(g.violations for g in inside)
-    ran = [g for g in inside if g.ran and math.isfinite(g.worst_clearance_minus_r)]
+    ran = [g for g in inside if g.ran and not math.isnan(g.worst_clearance_minus_r)]
     worst = min(ran, key=lambda g: g.worst_clearance_minus_r, default=None)
     where = ""
     if worst is not None and worst.worst_trial >= 0:

@@ -54,6 +54,7 @@ from navstack.experiments.params import Where
 from navstack.experiments.trials import NO_PLANNER, TRIAL_KINDS, get_kind
 from navstack.planning.presets import PRESET_DIR
 from navstack.registry import unknown_name_message
+from navstack.yamlsafe import DuplicateKeyError, load_yaml
 
 REPO_ROOT = PRESET_DIR.parent
 """The repository root (scenario paths are also looked up from here)."""
@@ -323,8 +324,10 @@ def load_spec(path: str | Path) -> MonteCarloSpec:
     except (OSError, UnicodeDecodeError) as err:
         where.fail(f"cannot read the spec: {getattr(err, 'strerror', None) or err}")
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
+        data = load_yaml(text)
+    except DuplicateKeyError as err:
+        where.fail(str(err))
+    except (yaml.YAMLError, ValueError, RecursionError) as err:
         mark = getattr(err, "problem_mark", None)
         line = f"line {mark.line + 1}: " if mark is not None else ""
         problem = getattr(err, "problem", None) or type(err).__name__

@@ -18,6 +18,7 @@ import yaml
 from navstack.errors import ConfigError, UnknownNameError
 from navstack.planning.config import PlannerConfig
 from navstack.registry import unknown_name_message
+from navstack.yamlsafe import DuplicateKeyError, load_yaml
 
 PRESET_DIR = Path(__file__).resolve().parents[2] / "planners"
 """The repository's ``planners/`` folder."""
@@ -104,7 +105,9 @@ def load_preset(name: str, directory: Path = PRESET_DIR) -> PlannerConfig:
         if not path.is_file():
             raise UnknownNameError(unknown_name_message("planner", name, preset_names(directory)))
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = load_yaml(path.read_text(encoding="utf-8"))
+    except DuplicateKeyError as err:
+        raise ConfigError(f"{path}: {err}") from None
     except Exception as err:  # OSError, UnicodeDecodeError, YAMLError, RecursionError...
         first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
         first = first if len(first) <= 200 else first[:197] + "..."
@@ -115,7 +118,7 @@ def load_preset(name: str, directory: Path = PRESET_DIR) -> PlannerConfig:
 def preset_description(name: str, directory: Path = PRESET_DIR) -> str:
     """The ``description`` line of a preset (empty if it has none)."""
     try:
-        data = yaml.safe_load((directory / f"{name}.yaml").read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError):
+        data = load_yaml((directory / f"{name}.yaml").read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError, yaml.YAMLError):
         return ""
     return str(data.get("description", "")) if isinstance(data, dict) else ""

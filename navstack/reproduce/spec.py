@@ -27,9 +27,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from navstack.errors import ConfigError
+from navstack.yamlsafe import DuplicateKeyError, load_yaml
 
 KIND_SETTINGS: dict[str, tuple[str, ...]] = {
     "unicycle": (
@@ -272,9 +271,11 @@ def load_experiment(path: Path) -> ExperimentSpec:
         One line naming the file, the field and what was expected.
     """
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = load_yaml(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError) as err:
         raise ConfigError(f"{path}: cannot read the spec: {err.__class__.__name__}") from None
+    except DuplicateKeyError as err:
+        raise ConfigError(f"{path}: {err}") from None
     except Exception as err:  # PyYAML also raises RecursionError, ValueError... on bad input
         first = str(err).strip().splitlines()[0] if str(err).strip() else "invalid YAML"
         raise ConfigError(f"{path}: not valid YAML: {_short(first, 200)}") from None

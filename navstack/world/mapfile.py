@@ -53,6 +53,7 @@ from navstack.world.motion import (
 )
 from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere, Vec
 from navstack.world.spec import MapSpec
+from navstack.yamlsafe import DuplicateKeyError, load_yaml
 
 __all__ = ["load_map", "parse_map", "validate_map"]
 
@@ -549,19 +550,21 @@ def _yaml_error_message(exc: Exception, text: str) -> str:
 
 
 def _parse_yaml(text: str, source: str) -> object:
-    """``yaml.safe_load(text)``; any parser failure is a :class:`MapError`.
+    """``yaml.safe_load(text)`` refusing duplicate keys; any failure is a :class:`MapError`.
 
     LibYAML's loader (when PyYAML has it) reads large maps about ten times faster; a document
     it rejects is read again by the pure-Python loader, whose error message is reported.
     """
-    fast = getattr(yaml, "CSafeLoader", None)
-    if fast is not None:
-        try:
-            return yaml.load(text, Loader=fast)
-        except Exception:  # reported below, with the pure-Python loader's message
-            pass
     try:
-        return yaml.safe_load(text)
+        return load_yaml(text)
+    except DuplicateKeyError as exc:
+        _Where(source).fail(str(exc))
+    except Exception:  # reported below, with the pure-Python loader's message
+        pass
+    try:
+        return load_yaml(text, fast=False)
+    except DuplicateKeyError as exc:
+        _Where(source).fail(str(exc))
     except Exception as exc:  # PyYAML also raises ValueError, RecursionError... on bad input
         _Where(source).fail(_yaml_error_message(exc, text))
 
