@@ -34,6 +34,7 @@ from ompl import util as ou
 from navstack.errors import NavstackError
 from navstack.planning.config import PlannerConfig
 from navstack.planning.types import PlannerTree, PlanResult, PlanStatus
+from navstack.world.checks import MAX_MAGNITUDE
 from navstack.world.fcl_world import World
 
 ProgressCallback = Callable[[float, float], None]
@@ -70,6 +71,15 @@ class _FclMotionValidator(ob.MotionValidator):  # type: ignore[misc]
     def checkMotion(self, a: Any, b: Any) -> bool:
         pa, pb = _state_tuple(a, self._dim), _state_tuple(b, self._dim)
         return bool(self._world.segment_valid(pa, pb, self._radius))
+
+
+def _in_range(v: object) -> bool:
+    """Whether ``v`` is a finite number within ±:data:`MAX_MAGNITUDE`."""
+    try:
+        x = float(v)  # type: ignore[arg-type]
+    except (TypeError, ValueError, OverflowError):
+        return False
+    return math.isfinite(x) and abs(x) <= MAX_MAGNITUDE
 
 
 def _check_endpoint(world: World, p: Sequence[float], radius: float, what: str) -> None:
@@ -137,7 +147,9 @@ def plan(
     Raises
     ------
     PlanningError
-        The world has no bounds, or the start or goal is invalid for the planning radius.
+        The world has no bounds, the start, goal or radius is not finite or beyond ±1e6
+        (checked before OMPL or FCL sees it), or the start or goal is invalid for the planning
+        radius.
     """
     cfg = config or PlannerConfig()
     if world.bounds_low is None or world.bounds_high is None:
@@ -145,6 +157,13 @@ def plan(
     dim = world.dim
     if len(start) != dim or len(goal) != dim:
         raise PlanningError(f"start and goal must have {dim} coordinates for a {dim}-D world")
+    for what, p in (("start", start), ("goal", goal)):
+        if not all(_in_range(v) for v in p):
+            raise PlanningError(
+                f"{what} {tuple(p)!r:.80} is not a finite position within ±{MAX_MAGNITUDE:g} m"
+            )
+    if not (_in_range(radius) and radius > 0.0):
+        raise PlanningError(f"radius {radius!r:.40} m: expected a finite number > 0")
     r_plan = radius + cfg.margin
     _check_endpoint(world, start, r_plan, "start")
     _check_endpoint(world, goal, r_plan, "goal")

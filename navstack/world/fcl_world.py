@@ -31,6 +31,7 @@ import shapely
 from numpy.typing import NDArray
 from shapely.geometry import Point as ShapelyPoint
 
+from navstack.world.checks import check_number, check_point, check_world
 from navstack.world.convex import Ring, convex_pieces
 from navstack.world.motion import Motion
 from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere
@@ -234,6 +235,14 @@ class World:
         Motion of moving obstacles by id (ids not held are ignored); they start at ``t = 0``
         (:meth:`set_time`). Every query answers for the obstacles where they stand at the
         world's current :attr:`time`.
+    source : str, optional
+        Where the obstacles came from (a map file), named in error messages.
+
+    Raises
+    ------
+    MapError
+        A coordinate, size, angle or motion number is not finite or beyond ±1e6, or a radius
+        or size is not positive (checked before FCL sees it: FCL can crash on such input).
 
     Examples
     --------
@@ -250,9 +259,12 @@ class World:
         bounds_low: Sequence[float] | None = None,
         bounds_high: Sequence[float] | None = None,
         motions: Mapping[str, Motion] | None = None,
+        source: str = "<memory>",
     ) -> None:
         if dim not in (2, 3):
             raise ValueError(f"dim must be 2 or 3, got {dim}")
+        obstacles = tuple(obstacles)
+        check_world(obstacles, dim, (bounds_low, bounds_high), motions, source)
         self.dim = dim
         self.obstacles: tuple[Obstacle, ...] = tuple(obstacles)
         self.bounds_low = tuple(bounds_low) if bounds_low is not None else None
@@ -315,10 +327,21 @@ class World:
             False (default): static obstacles only, the planner's world (never moving). True:
             static and unplanned obstacles with the map's motions, the world the robot
             actually moves in (the sensor's).
+
+        Raises
+        ------
+        MapError
+            A number of the map (radius, start, heading, goal, bounds, obstacles, motions) is
+            not finite or beyond ±1e6, or a radius or size is not positive.
         """
-        if include_unplanned:
-            return cls(spec.all_obstacles, spec.dim, spec.bounds_low, spec.bounds_high, spec.motion)
-        return cls(spec.obstacles, spec.dim, spec.bounds_low, spec.bounds_high)
+        source = spec.source if isinstance(spec.source, str) else "<memory>"
+        check_number(spec.robot_radius, source, "robot_radius", positive=True)
+        check_point(spec.start, spec.dim, source, "start.position")
+        check_number(spec.start_heading, source, "start.heading_deg")
+        check_point(spec.goal, spec.dim, source, "goal")
+        obstacles = spec.all_obstacles if include_unplanned else spec.obstacles
+        motions = spec.motion if include_unplanned else None
+        return cls(obstacles, spec.dim, spec.bounds_low, spec.bounds_high, motions, source)
 
     @property
     def obstacle_ids(self) -> tuple[str, ...]:
