@@ -13,12 +13,15 @@ should be started with ``--nthreads 1``).
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import importlib
 import logging
 import multiprocessing
 import os
 import signal
+import threading
 from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any, TypeVar
 
 from navstack.errors import NavstackError
@@ -51,8 +54,48 @@ class Backend:
             yield fn(task)
 
 
+MAX_WORKERS = 256
+"""Most worker processes accepted even with ``oversubscribe`` (each imports OMPL and FCL)."""
+
+
+class StopRequested(KeyboardInterrupt):
+    """SIGTERM or SIGHUP reached the parent: stop like Ctrl-C (what finished is stored)."""
+
+
 def _ignore_sigint() -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    # Ctrl-C and a closed terminal are the parent's to handle; SIGTERM stays the default, so
+    # close() can still stop a worker
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGHUP, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def stop_on_signals() -> Iterator[None]:
+    """Within the block, SIGTERM and SIGHUP raise :class:`StopRequested` (a
+    ``KeyboardInterrupt``) in the main thread, so a batch stops as on Ctrl-C: the back end's
+    ``with`` block stops its workers and every finished task stays stored. Outside the main
+    thread (where handlers cannot be installed) it does nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, _frame: object) -> None:
+        raise StopRequested(signal.Signals(signum).name)
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        yield
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+
+
+def cpu_count() -> int:
+    """CPUs this process may run on (its affinity mask where the platform has one)."""
+    try:
+        return max(len(os.sched_getaffinity(0)), 1)
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
 
 
 def _warm_up() -> int:
@@ -92,7 +135,14 @@ class ProcessPoolBackend(Backend):
                 running.add(self._pool.submit(fn, queue.pop()))
             done, running = cf.wait(running, return_when=cf.FIRST_COMPLETED)
             for fut in done:
-                yield fut.result()
+                try:
+                    result = fut.result()
+                except BrokenProcessPool:
+                    raise NavstackError(
+                        "a worker process died (killed from outside?); finished trials are "
+                        "stored: run the same command again to resume"
+                    ) from None
+                yield result
 
     def close(self) -> None:
         # shutdown() alone would wait for the running tasks (a whole batch each) after Ctrl-C;
@@ -104,6 +154,20 @@ class ProcessPoolBackend(Backend):
                 proc.terminate()
         for proc in list(processes.values()):
             proc.join(timeout=5)
+            if proc.is_alive():
+                proc.kill()
+                proc.join(timeout=5)
+
+
+def _stop_http_server(dask_worker: Any) -> None:
+    """Close the HTTP listener a Dask scheduler or worker always opens (its dashboard, health
+    and metrics routes; ``dashboard_address=None`` alone leaves the scheduler's on 8787)."""
+    server = getattr(dask_worker, "http_server", None)
+    if server is not None:
+        server.stop()
+    services = getattr(dask_worker, "services", None)
+    if isinstance(services, dict):
+        services.pop("dashboard", None)
 
 
 class DaskBackend(Backend):
@@ -113,7 +177,9 @@ class DaskBackend(Backend):
     ----------
     address : str
         ``"local"`` starts a LocalCluster of ``workers`` single-threaded worker processes bound
-        to 127.0.0.1 with no dashboard; ``"tcp://HOST:PORT"`` joins a running scheduler.
+        to 127.0.0.1, talking TLS with temporary credentials that only this process holds (a
+        client without them is refused), with no dashboard and no HTTP listener at all;
+        ``"tcp://HOST:PORT"`` joins a running scheduler.
     workers : int
         Worker processes of a LocalCluster (ignored when joining a scheduler).
     processes : bool
@@ -135,6 +201,7 @@ class DaskBackend(Backend):
     ) -> None:
         try:
             dist: Any = importlib.import_module("distributed")  # untyped: keep it Any
+            dask_config: Any = importlib.import_module("dask.config")
         except ImportError:
             raise NavstackError(
                 "--dask needs dask[distributed] (pip install 'dask[distributed]')"
@@ -142,16 +209,31 @@ class DaskBackend(Backend):
         self._cluster: Any = None
         if address == "local":
             n = workers if processes else 1
-            self._cluster = dist.LocalCluster(
-                n_workers=n,
-                threads_per_worker=1,
-                processes=processes,
-                host="127.0.0.1",
-                dashboard_address=None,
-                silence_logs=logging.CRITICAL,  # a closing worker logs heartbeat errors
-            )
-            self._client: Any = dist.Client(self._cluster)
-            self.name = f"dask LocalCluster ({n} workers)"
+            try:
+                self.security: Any = dist.security.Security.temporary()
+            except ImportError:
+                raise NavstackError(
+                    "--dask local needs the cryptography package for its TLS credentials "
+                    "(pip install cryptography)"
+                ) from None
+            # no HTTP routes while the servers start; the listeners are closed just after
+            with dask_config.set(
+                {"distributed.scheduler.http.routes": [], "distributed.worker.http.routes": []}
+            ):
+                self._cluster = dist.LocalCluster(
+                    n_workers=n,
+                    threads_per_worker=1,
+                    processes=processes,
+                    host="127.0.0.1",
+                    protocol="tls://",
+                    security=self.security,
+                    dashboard_address=None,
+                    silence_logs=logging.CRITICAL,  # a closing worker logs heartbeat errors
+                )
+                self._client: Any = dist.Client(self._cluster, security=self.security)
+            _stop_http_server(self._cluster.scheduler)
+            self._client.run(_stop_http_server)
+            self.name = f"dask LocalCluster ({n} workers, TLS)"
         elif address.startswith("tcp://"):
             try:
                 self._client = dist.Client(address, timeout=connect_timeout)
@@ -187,17 +269,60 @@ class DaskBackend(Backend):
                 self._cluster.close()
 
 
+def resolve_workers(requested: int | None, *, oversubscribe: bool = False) -> tuple[int, str]:
+    """The worker count to use for ``--workers`` and a note when it differs from the request.
+
+    Parameters
+    ----------
+    requested : int or None
+        ``--workers`` (None: the CPU count; 0: run in this process).
+    oversubscribe : bool
+        ``--oversubscribe``: allow more workers than CPUs (up to :data:`MAX_WORKERS`).
+
+    Returns
+    -------
+    int, str
+        The count, and a one-line note (empty when the request stands).
+
+    Raises
+    ------
+    NavstackError
+        Negative, or above :data:`MAX_WORKERS` with ``oversubscribe``.
+    """
+    cpus = cpu_count()
+    if requested is None:
+        return cpus, ""
+    if requested < 0:
+        raise NavstackError(f"--workers must be >= 0, got {requested}")
+    if requested <= cpus:
+        return requested, ""
+    if not oversubscribe:
+        return cpus, (
+            f"--workers {requested} is more than the {cpus} CPU(s) here: using {cpus} "
+            "(--oversubscribe to insist)"
+        )
+    if requested > MAX_WORKERS:
+        raise NavstackError(
+            f"--workers {requested}: at most {MAX_WORKERS} worker processes, even with "
+            "--oversubscribe"
+        )
+    return requested, ""
+
+
 def make_backend(workers: int | None, dask: str | None) -> Backend:
     """The back end the CLI options name.
 
     Parameters
     ----------
     workers : int or None
-        Worker processes (default: the number of CPUs); 0 runs in this process.
+        Worker processes (default: the number of CPUs; see :func:`resolve_workers` for the
+        cap); 0 runs in this process.
     dask : str or None
         ``"local"`` or ``"tcp://HOST:PORT"`` for Dask, ``None`` for the process pool.
     """
-    n = (os.cpu_count() or 1) if workers is None else workers
+    if workers is not None and workers > MAX_WORKERS:
+        raise NavstackError(f"--workers {workers}: at most {MAX_WORKERS} worker processes")
+    n = cpu_count() if workers is None else workers
     if dask is not None:
         return DaskBackend(dask, max(n, 1))
     if n == 0:
