@@ -82,12 +82,14 @@ def number(value: object, where: Where, *, minimum: float | None = None) -> floa
     return float(value)
 
 
-def whole(value: object, where: Where, *, minimum: int = 0) -> int:
-    """``value`` as an int ``>= minimum``, or fail."""
+def whole(value: object, where: Where, *, minimum: int = 0, maximum: int | None = None) -> int:
+    """``value`` as an int ``>= minimum`` (and ``<= maximum`` if given), or fail."""
     if isinstance(value, bool) or not isinstance(value, int):
         where.fail(f"expected a whole number, got {_show(value)}")
     if value < minimum:
-        where.fail(f"expected a whole number >= {minimum}, got {value}")
+        where.fail(f"expected a whole number >= {minimum}, got {_show(value)}")
+    if maximum is not None and value > maximum:
+        where.fail(f"expected a whole number <= {maximum}, got {_show(value)}")
     return value
 
 

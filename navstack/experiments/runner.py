@@ -3,8 +3,10 @@
 :func:`run_spec` skips the trials the database already holds for the spec's hash (resume),
 cuts the rest into tasks of ``batch_size`` trials, maps :func:`run_batch` over them on the
 back end and writes each task's rows as it finishes. A trial that raises is stored with
-status ``error`` and its error text; the batch goes on. Ctrl-C (``KeyboardInterrupt``)
-stops it: every finished task is already stored, and the next run picks up the rest.
+status ``error`` and its error text; the batch goes on. Ctrl-C (``KeyboardInterrupt``), and
+SIGTERM or SIGHUP under :func:`~navstack.experiments.backends.stop_on_signals`, stop it: every
+finished task is already stored, and the next run picks up the rest. The database is locked
+while the batch runs: a second batch on it is refused in one line.
 """
 
 from __future__ import annotations
@@ -198,9 +200,16 @@ def run_spec(
     Returns
     -------
     BatchSummary
-        Counts and wall time; ``interrupted`` when Ctrl-C stopped it.
+        Counts and wall time; ``interrupted`` when Ctrl-C (or SIGTERM / SIGHUP inside
+        :func:`~navstack.experiments.backends.stop_on_signals`) stopped it.
+
+    Raises
+    ------
+    NavstackError
+        The database is in use by another batch (it is locked while this one runs),
+        corrupted, read-only or not a results database.
     """
-    with ResultStore(db) as store:
+    with ResultStore(db, lock=True) as store:
         store.register_spec(
             spec_hash=spec.spec_hash,
             name=spec.name,

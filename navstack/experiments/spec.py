@@ -59,6 +59,17 @@ from navstack.yamlsafe import DuplicateKeyError, load_yaml
 REPO_ROOT = PRESET_DIR.parent
 """The repository root (scenario paths are also looked up from here)."""
 
+MAX_TRIALS = 1_000_000
+"""Most trials one spec may hold (``trials`` x combinations): a batch keeps its pending trial
+list and its tasks in memory (about 1 kB per trial)."""
+
+MAX_SEED = 2**63 - 1
+"""Largest master seed: SQLite's INTEGER is a signed 64-bit number (``SeedSequence`` takes
+any whole number >= 0)."""
+
+MAX_NAME_LENGTH = 100
+"""Longest spec name, characters (it names the default database file)."""
+
 DEFAULT_LAYER = "shared"
 """The avoidance layer of a spec without ``layers:`` (the thesis's shared controller)."""
 
@@ -203,7 +214,12 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
             top.fail(f"missing key {key!r}")
     name = doc["name"]
     if not isinstance(name, str) or not name.replace("_", "").replace("-", "").isalnum():
-        top.key("name").fail(f"expected a name of letters, digits, '-' and '_', got {name!r}")
+        top.key("name").fail(f"expected a name of letters, digits, '-' and '_', got {name!r:.60}")
+    if len(name) > MAX_NAME_LENGTH or not name.isascii():
+        top.key("name").fail(
+            f"expected at most {MAX_NAME_LENGTH} ASCII letters, digits, '-' and '_', got "
+            f"{len(name)} characters"
+        )
     description = doc.get("description", "")
     if not isinstance(description, str):
         top.key("description").fail("expected a string")
@@ -213,9 +229,11 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
             unknown_name_message("trial kind", str(kind_name), TRIAL_KINDS.names())
         )
     kind = get_kind(kind_name)
-    master = P.whole(doc.get("master_seed", 0), top.key("master_seed"))
-    trials = P.whole(doc.get("trials", 100), top.key("trials"), minimum=1)
-    batch = P.whole(doc.get("batch_size", 20), top.key("batch_size"), minimum=1)
+    master = P.whole(doc.get("master_seed", 0), top.key("master_seed"), maximum=MAX_SEED)
+    trials = P.whole(doc.get("trials", 100), top.key("trials"), minimum=1, maximum=MAX_TRIALS)
+    batch = P.whole(
+        doc.get("batch_size", 20), top.key("batch_size"), minimum=1, maximum=MAX_TRIALS
+    )
     scenarios = P.names(doc["scenarios"], top.key("scenarios"))
     laws = P.names(doc["laws"], top.key("laws"))
     planners = P.names(doc["planners"], top.key("planners"))
@@ -227,6 +245,12 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
         planners = (NO_PLANNER,)
     overrides = _overrides(doc.get("overrides", {}) or {}, kind.params, top.key("overrides"))
 
+    combinations = len(scenarios) * len(laws) * len(planners) * len(layers)
+    if trials * combinations > MAX_TRIALS:
+        top.key("trials").fail(
+            f"{trials} trials x {combinations} combination(s) = {trials * combinations}: at "
+            f"most {MAX_TRIALS} trials per spec (split it into several specs)"
+        )
     base = base or Path.cwd()
     cells: list[Cell] = []
     prints: list[object] = []
