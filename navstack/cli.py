@@ -32,6 +32,7 @@ from navstack.control.laws import LAWS
 from navstack.errors import ConfigError, NavstackError, UnknownNameError
 from navstack.experiments import command as mc_command
 from navstack.mission import MissionResult, plan_map, run_mission, run_quad_mission
+from navstack.outpaths import check_args, path_arg
 from navstack.planning import (
     PlannerConfig,
     PlanResult,
@@ -52,6 +53,7 @@ from navstack.sim.quad_result import QuadResult
 from navstack.sim.result import ExitStatus, SimResult
 from navstack.sim.simulate import SimConfig
 from navstack.teleop import command as teleop_command
+from navstack.text import MAX_ERROR_LENGTH, printable
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
 
@@ -221,7 +223,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=1.0,
         help="move on to the next waypoint within this distance, m (1.0)",
     )
-    run.add_argument("--out", type=Path, default=None, help="output folder (default: no files)")
+    run.add_argument("--out", type=path_arg, default=None, help="output folder (default: no files)")
     run.add_argument(
         "--duration",
         type=_positive,
@@ -290,7 +292,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument(
         "--time-budget", type=_positive, default=None, help="override the preset's budget, s"
     )
-    plan.add_argument("--out", type=Path, default=None, help="output folder (default: no files)")
+    plan.add_argument(
+        "--out", type=path_arg, default=None, help="output folder (default: no files)"
+    )
     plan.add_argument("--no-figures", action="store_true", help="write plan.json and CSV only")
     plan.add_argument(
         "--list-planners", action="store_true", help="list the planner presets and exit"
@@ -314,7 +318,8 @@ def _describe_map(spec: MapSpec) -> str:
     lo, hi = spec.bounds_low, spec.bounds_high
     bounds = " x ".join(f"[{a:g}, {b:g}]" for a, b in zip(lo, hi, strict=True))
     lines = [
-        f"map {spec.name!r} ({spec.source}): {spec.dim}-D, bounds {bounds} m",
+        f"map {printable(repr(spec.name))} ({printable(spec.source)}): {spec.dim}-D, "
+        f"bounds {bounds} m",
         f"  robot radius r = {spec.robot_radius:g} m",
         f"  start {tuple(round(x, 3) for x in spec.start)}, heading "
         f"{math.degrees(spec.start_heading):g} deg; goal {tuple(round(x, 3) for x in spec.goal)}",
@@ -323,7 +328,8 @@ def _describe_map(spec: MapSpec) -> str:
     for section, obs in (("static", spec.obstacles), ("unplanned", spec.unplanned)):
         for ob in obs:
             moves = ", moving" if ob.id in spec.motion else ""
-            lines.append(f"    [{section}] {ob.id}: {type(ob).__name__.lower()}{moves}")
+            oid = printable(ob.id)
+            lines.append(f"    [{section}] {oid}: {type(ob).__name__.lower()}{moves}")
     return "\n".join(lines)
 
 
@@ -576,6 +582,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        check_args(args)  # every output path, before any work
         commands = {
             "run": _cmd_run,
             "plan": _cmd_plan,
@@ -587,7 +594,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         }
         return commands[args.verb](args)
     except (NavstackError, UnknownNameError) as err:
-        print(f"navstack: error: {err}", file=sys.stderr)
+        print(f"navstack: error: {printable(err, MAX_ERROR_LENGTH)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("navstack: interrupted", file=sys.stderr)

@@ -125,7 +125,11 @@ class ProcessPoolBackend(Backend):
         )
         # start every worker and import the stack now, as a Dask LocalCluster does, so that
         # the first tasks do not pay for it
-        cf.wait([self._pool.submit(_warm_up) for _ in range(workers)])
+        try:
+            cf.wait([self._pool.submit(_warm_up) for _ in range(workers)])
+        except BaseException:  # Ctrl-C or SIGTERM while starting: no orphaned worker
+            self.close()
+            raise
 
     def imap_unordered(self, fn: Callable[[T], R], tasks: Sequence[T]) -> Iterator[R]:
         queue = list(reversed(tasks))
@@ -231,8 +235,12 @@ class DaskBackend(Backend):
                     silence_logs=logging.CRITICAL,  # a closing worker logs heartbeat errors
                 )
                 self._client: Any = dist.Client(self._cluster, security=self.security)
-            _stop_http_server(self._cluster.scheduler)
-            self._client.run(_stop_http_server)
+            try:
+                _stop_http_server(self._cluster.scheduler)
+                self._client.run(_stop_http_server)
+            except BaseException:
+                self.close()
+                raise
             self.name = f"dask LocalCluster ({n} workers, TLS)"
         elif address.startswith("tcp://"):
             try:

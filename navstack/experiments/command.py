@@ -5,8 +5,10 @@ adds both. Bad input raises :class:`~navstack.errors.NavstackError` (one line, e
 in the CLI). ``python -m navstack.experiments VERB ...`` runs them without the main CLI.
 
 Exit codes of ``montecarlo``: 0 every trial of the spec is stored and none raised; 1 some
-trials raised (their rows hold the error text); 130 stopped by Ctrl-C (what finished is
-stored; run again to resume).
+trials raised (their rows hold the error text); 2 bad input, checked before any trial runs
+(spec, ``--db``/``--report`` paths, a database in use by another batch, corrupted or
+read-only); 130 stopped by Ctrl-C, SIGTERM or SIGHUP (what finished is stored; run again to
+resume).
 """
 
 from __future__ import annotations
@@ -18,6 +20,8 @@ from pathlib import Path
 from typing import Any
 
 from navstack.errors import NavstackError
+from navstack.experiments.backends import MAX_WORKERS
+from navstack.outpaths import check_args, check_file, check_folder, path_arg
 
 EXIT_ERRORS = 1
 EXIT_INTERRUPTED = 130
@@ -29,8 +33,10 @@ sensor noise, planner seed, unplanned obstacle placement, start and goal). Trial
 from numpy.random.SeedSequence(master_seed, spawn_key=(i,)): the same spec gives the same
 results whatever the worker count or back end. One SQLite row per trial is written as its
 task finishes; running the same spec again resumes (finished trials are skipped), and a
-trial that raises is stored with its error text while the batch goes on. Ctrl-C stops
-cleanly with what finished saved.
+trial that raises is stored with its error text while the batch goes on. Ctrl-C, SIGTERM and
+SIGHUP stop cleanly with what finished saved. A second batch on a database in use is refused.
+Limits: at most 1,000,000 trials per spec, master_seed at most 2**63 - 1, --workers at most
+the CPU count (--oversubscribe: up to 256).
 """
 
 _MC_EPILOG = """\
@@ -45,7 +51,8 @@ examples:
   navstack montecarlo SPEC --dask tcp://10.0.0.5:8786
       join a running scheduler (start its workers with --nthreads 1: OMPL's RNG is per process)
 
-Exit code 0 when every trial is stored and none raised, 1 when some raised, 130 on Ctrl-C.
+Exit code 0 when every trial is stored and none raised, 1 when some raised, 2 bad input,
+130 on Ctrl-C, SIGTERM or SIGHUP.
 """
 
 _REPORT_DESCRIPTION = """\
@@ -82,7 +89,7 @@ def add_montecarlo_parser(subparsers: Any) -> None:
     )
     p.add_argument(
         "--db",
-        type=Path,
+        type=path_arg,
         default=None,
         metavar="FILE",
         help="results database (default: out/montecarlo/<spec name>.sqlite)",
@@ -92,7 +99,13 @@ def add_montecarlo_parser(subparsers: Any) -> None:
         type=_workers,
         default=None,
         metavar="N",
-        help="worker processes (default: the number of CPUs; 0: run in this process)",
+        help="worker processes (default: the number of CPUs; 0: run in this process); more "
+        "than the CPUs are cut to their number unless --oversubscribe",
+    )
+    p.add_argument(
+        "--oversubscribe",
+        action="store_true",
+        help=f"allow --workers above the CPU count (up to {MAX_WORKERS})",
     )
     p.add_argument(
         "--dask",
@@ -107,7 +120,7 @@ def add_montecarlo_parser(subparsers: Any) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress line on stderr")
     p.add_argument(
         "--report",
-        type=Path,
+        type=path_arg,
         default=None,
         metavar="DIR",
         help="write the report of the database to DIR when the batch is done",
@@ -125,7 +138,7 @@ def add_report_parser(subparsers: Any) -> None:
     p.add_argument("db", type=Path, help="results database written by navstack montecarlo")
     p.add_argument(
         "--out",
-        type=Path,
+        type=path_arg,
         default=None,
         metavar="DIR",
         help="report folder (default: <db folder>/<db name>_report)",
@@ -137,18 +150,18 @@ def add_report_parser(subparsers: Any) -> None:
         help="only the spec of this name or hash (default: every spec in the database)",
     )
     p.add_argument(
-        "--csv", type=Path, default=None, metavar="FILE", help="also export the rows as CSV"
+        "--csv", type=path_arg, default=None, metavar="FILE", help="also export the rows as CSV"
     )
     p.add_argument(
         "--parquet",
-        type=Path,
+        type=path_arg,
         default=None,
         metavar="FILE",
         help="also export the rows as Parquet (needs pyarrow)",
     )
     p.add_argument(
         "--arena",
-        type=Path,
+        type=path_arg,
         default=None,
         metavar="FILE",
         help="also write the planner runs as an OMPL benchmark log (for Planner Arena)",
@@ -164,26 +177,40 @@ def add_parser(subparsers: Any) -> None:
 
 def run_montecarlo(args: argparse.Namespace) -> int:
     """Run the ``montecarlo`` sub-command; return the exit code (see the module docstring)."""
-    from navstack.experiments.backends import make_backend
+    from navstack.experiments.backends import (
+        StopRequested,
+        make_backend,
+        resolve_workers,
+        stop_on_signals,
+    )
     from navstack.experiments.runner import run_spec
     from navstack.experiments.spec import load_spec
 
     spec = load_spec(args.spec)
     db = args.db or Path("out") / "montecarlo" / f"{spec.name}.sqlite"
+    check_file(db, "--db")
+    check_folder(args.report, "--report")
+    workers, note = resolve_workers(args.workers, oversubscribe=args.oversubscribe)
+    if note:
+        print(f"navstack montecarlo: {note}", file=sys.stderr)
     print(
         f"navstack montecarlo: {spec.name} ({spec.source}), hash {spec.spec_hash}: "
         f"{spec.total} trials = {spec.trials} x {len(spec.cells)} combination(s), "
         f"master seed {spec.master_seed}, {spec.batch_size} per task"
     )
-    with make_backend(args.workers, args.dask) as backend:
-        print(f"  back end: {backend.name} ({backend.workers} worker(s)); results: {db}")
-        summary = run_spec(
-            spec,
-            db,
-            backend,
-            progress=None if args.no_progress else sys.stderr,
-            limit=args.limit,
-        )
+    try:
+        with stop_on_signals(), make_backend(workers, args.dask) as backend:
+            print(f"  back end: {backend.name} ({backend.workers} worker(s)); results: {db}")
+            summary = run_spec(
+                spec,
+                db,
+                backend,
+                progress=None if args.no_progress else sys.stderr,
+                limit=args.limit,
+            )
+    except StopRequested as stop:  # while the workers started: nothing ran
+        print(f"navstack montecarlo: stopped by {stop}; nothing ran", file=sys.stderr)
+        return EXIT_INTERRUPTED
     print(
         f"  ran {summary.ran} trial(s) in {summary.wall_time:.1f} s "
         f"({summary.trials_per_minute:.0f} trials/min), {summary.skipped} already stored, "
@@ -223,8 +250,11 @@ def _print_outcome(db: Path, spec_hash: str) -> None:
 def run_report(args: argparse.Namespace) -> int:
     """Run the ``report`` sub-command; return 0."""
     from navstack.experiments.report import export_rows, write_report
+    from navstack.experiments.store import open_existing
 
     out = args.out or args.db.parent / f"{args.db.stem}_report"
+    check_folder(out, "--out")
+    open_existing(args.db).close()  # a missing, corrupted or foreign database: one line, now
     files = write_report(args.db, out, spec=args.spec, figures=not args.no_figures)
     print(f"navstack report: wrote {len(files)} files to {out}/ ({out / 'report.md'})")
     for line in export_rows(args.db, spec=args.spec, csv=args.csv, parquet=args.parquet):
@@ -252,6 +282,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     add_parser(sub)
     args = parser.parse_args(argv)
     try:
+        check_args(args)
         return run(args)
     except NavstackError as err:
         print(f"navstack: error: {err}", file=sys.stderr)

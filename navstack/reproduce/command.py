@@ -8,10 +8,12 @@ from pathlib import Path
 from typing import Any
 
 from navstack.errors import UnknownNameError
+from navstack.outpaths import check_folder, path_arg
 from navstack.registry import unknown_name_message
 from navstack.reproduce.report import write_experiment
 from navstack.reproduce.runner import RunOutcome, run_experiment
 from navstack.reproduce.spec import ExperimentSpec, load_experiment
+from navstack.text import printable
 
 EXPERIMENT_DIR = Path(__file__).resolve().parents[2] / "experiments"
 """The repository's ``experiments/`` folder: one spec per thesis figure."""
@@ -63,7 +65,7 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--all", action="store_true", help="run every spec in experiments/")
     p.add_argument("--list", action="store_true", help="list the specs and exit")
     p.add_argument(
-        "--out", type=Path, default=Path("out/experiments"), help="reports go to OUT/<name>/"
+        "--out", type=path_arg, default=Path("out/experiments"), help="reports go to OUT/<name>/"
     )
     p.add_argument("--no-figures", action="store_true", help="metrics and claims only")
 
@@ -73,16 +75,20 @@ def run(args: argparse.Namespace) -> int:
     if args.list:
         for name in spec_names():
             spec = load_experiment(EXPERIMENT_DIR / f"{name}.yaml")
-            print(f"{name:>10}  Fig {spec.figure:<8} {spec.title}")
+            print(f"{name:>10}  Fig {printable(spec.figure):<8} {printable(spec.title)}")
         return 0
     names = spec_names() if args.all else list(args.names)
     if not names:
         print("navstack experiment: give NAME(s), --all or --list", file=sys.stderr)
         return 2
     specs = [find_experiment(n) for n in names]  # every name checked before anything runs
+    check_folder(args.out, "--out")
     failed: list[str] = []
     for spec in specs:
-        print(f"experiment {spec.name} (Fig {spec.figure}): {spec.title}")
+        print(
+            f"experiment {printable(spec.name)} (Fig {printable(spec.figure)}): "
+            f"{printable(spec.title, 200)}"
+        )
 
         def progress(outcome: RunOutcome) -> None:
             m = outcome.metrics

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from navstack.control.laws import LAWS
+from navstack.outpaths import check_folder, path_arg
 from navstack.sim.result import SimResult
 from navstack.teleop.keys import KeyScript, format_key_script, load_key_script
 from navstack.teleop.session import run_script, teleop_run_spec
@@ -95,7 +96,7 @@ def add_parser(subparsers: Any) -> None:
         metavar="FILE",
         help="replay the timed key presses in FILE headless instead of opening a window",
     )
-    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder")
+    p.add_argument("--out", type=path_arg, default=None, metavar="DIR", help="output folder")
     p.add_argument("--seed", type=int, default=0, help="seed of the disturbance (default 0)")
     p.add_argument(
         "--duration",
@@ -133,6 +134,7 @@ def run(args: argparse.Namespace) -> int:
     NavstackError
         For a bad map or key script, or no display for the live window.
     """
+    check_folder(args.out, "--out")  # before the run, not after it
     spec = load_map(args.map)
     script: KeyScript | None = None
     if args.script is not None:

@@ -50,9 +50,7 @@ def check_number(value: object, source: str, field: str, *, positive: bool = Fal
     return x
 
 
-def check_point(
-    values: object, dim: int | None, source: str, field: str
-) -> tuple[float, ...]:
+def check_point(values: object, dim: int | None, source: str, field: str) -> tuple[float, ...]:
     """A point of ``dim`` coordinates (any length if None), each checked by
     :func:`check_number`."""
     if not isinstance(values, Sequence) or isinstance(values, str):

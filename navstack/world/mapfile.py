@@ -44,6 +44,7 @@ from shapely.validation import explain_validity
 
 from navstack.errors import MapError
 from navstack.registry import unknown_name_message
+from navstack.text import printable
 from navstack.world.motion import (
     MAX_SPEED,
     MAX_WAYPOINTS,
@@ -64,6 +65,19 @@ MAX_MAGNITUDE = 1e6
 """Largest absolute value of any number in a map, m or degrees. FCL's broad phase crashes
 (segfault) on boxes and circles placed or sized near 1e200 m; maps of interest are far
 smaller, and 1e6 m keeps FCL and OMPL well inside double precision."""
+
+MAX_NAME_LENGTH = 200
+"""Longest map name or obstacle id, characters."""
+
+MAX_OBSTACLES = 50_000
+"""Most obstacles (static plus unplanned) a map may hold; a one-line error refuses more before
+any is checked or built. Parsing YAML costs about 0.1 ms per obstacle (LibYAML with PyYAML's
+Python constructor), so 100,000 would take over 10 s to load; the largest study maps hold
+10,000 (``benchmarks/scale.py``)."""
+
+MAX_MAP_BYTES = 4 * 1024 * 1024
+"""Largest map file, bytes (4 MiB: about 60,000 one-line circles). Checked before the file is
+read, so a 10 MB map is refused at once instead of after a long parse."""
 
 _CLEARANCE_TOL = 1e-9
 """Slack on the clearance test, m, so that a clearance of exactly ``robot_radius`` passes."""
@@ -210,9 +224,20 @@ def _positive(value: object, where: _Where) -> float:
 
 
 def _nonempty_str(value: object, where: _Where) -> str:
-    """``value`` if it is a non-empty string."""
+    """``value`` if it is a non-empty string of at most :data:`MAX_NAME_LENGTH` printable
+    characters (names and ids are printed: no control characters or escape sequences)."""
     if not isinstance(value, str) or not value:
         where.fail(f"expected a non-empty string, got {_describe(value)}")
+    if len(value) > MAX_NAME_LENGTH:
+        where.fail(
+            f"expected at most {MAX_NAME_LENGTH} characters, got {len(value)} "
+            f"({printable(value, _MAX_SHOWN)})"
+        )
+    if not value.isprintable():
+        where.fail(
+            "expected printable characters only (no control characters or escape "
+            f"sequences), got {printable(value, _MAX_SHOWN)}"
+        )
     return value
 
 
@@ -492,6 +517,13 @@ def parse_map(data: object, source: str = "<memory>") -> MapSpec:
     _check_keys(start, ("position",), ("heading_deg",), at_start)
     heading = _angle(start, "heading_deg", at_start)
 
+    count = sum(
+        len(v) for v in (top.get("obstacles"), top.get("unplanned")) if isinstance(v, list)
+    )
+    if count > MAX_OBSTACLES:
+        root.key("obstacles").fail(
+            f"{count} obstacles (static and unplanned): at most {MAX_OBSTACLES} per map"
+        )
     static, _ = _parse_obstacles(top.get("obstacles"), root.key("obstacles"), "obstacle")
     unplanned, motion = _parse_obstacles(
         top.get("unplanned"), root.key("unplanned"), "unplanned", may_move=True
@@ -591,6 +623,15 @@ def load_map(path: str | os.PathLike[str]) -> MapSpec:
         bad file content.
     """
     source = os.fspath(path)
+    try:
+        size = os.stat(source).st_size
+    except OSError:
+        size = 0  # _read_text reports the problem
+    if size > MAX_MAP_BYTES and Path(source).is_file():
+        _Where(source).fail(
+            f"the file is {size / 2**20:.1f} MiB: at most {MAX_MAP_BYTES // 2**20} MiB per map "
+            f"(and {MAX_OBSTACLES} obstacles)"
+        )
     text = _read_text(source)
     data = _parse_yaml(text, source)
     if data is None:
