@@ -185,12 +185,14 @@ def run_montecarlo(args: argparse.Namespace) -> int:
     )
     from navstack.experiments.runner import run_spec
     from navstack.experiments.spec import load_spec
+    from navstack.experiments.store import ResultStore
 
     spec = load_spec(args.spec)
     db = args.db or Path("out") / "montecarlo" / f"{spec.name}.sqlite"
     check_file(db, "--db")
     check_folder(args.report, "--report")
     workers, note = resolve_workers(args.workers, oversubscribe=args.oversubscribe)
+    ResultStore(db, lock=True).close()  # in use, corrupted, read-only: one line, before workers
     if note:
         print(f"navstack montecarlo: {note}", file=sys.stderr)
     print(

@@ -183,6 +183,11 @@ class ResultStore:
                 f"{self.path}: the results database is read-only ({text}); make it writable "
                 "or give another --db"
             ) from None
+        if "malformed" in text or "corrupt" in text:
+            raise NavstackError(
+                f"{self.path}: the results database is corrupted ({text}); restore it or "
+                "give another --db"
+            ) from None
         if isinstance(err, sqlite3.OperationalError) and "locked" in text:
             raise NavstackError(
                 f"{self.path}: the results database is in use ({text}); try again later"
@@ -206,6 +211,13 @@ class ResultStore:
         except sqlite3.Error as err:
             self._fail(err)
         try:
+            names = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+            if names and not {"specs", "trials"} <= names:
+                db.close()
+                raise NavstackError(
+                    f"{self.path}: not a results database (it holds other tables: "
+                    f"{', '.join(sorted(names)[:5])}); give another --db"
+                )
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=NORMAL")
             cols = ", ".join(f'"{k}" {t}' for k, t in FIXED_COLUMNS.items())

@@ -1,0 +1,9 @@
+name: tiny
+dimension: 2
+bounds: {low: [-2, -2], high: [8, 8]}
+robot_radius: 0.5
+start: {position: [0, 0], heading_deg: 0}
+goal: [6, 6]
+obstacles:
+  - {id: rock, type: circle, center: [3, 3], radius: 0.8}
+  - {id: tie, type: polygon, vertices: [[4, 0], [6, 2], [6, 0], [4, 2]]}
