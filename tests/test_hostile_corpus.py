@@ -29,7 +29,11 @@ from navstack.yamlsafe import load_yaml
 ROOT = Path(__file__).resolve().parents[1]
 CORPUS = ROOT / "tests" / "data" / "hostile"
 CASES: list[dict[str, Any]] = load_yaml((CORPUS / "cases.yaml").read_text(encoding="utf-8"))  # type: ignore[assignment]
-TIMEOUT = 60.0
+TIMEOUT = 30.0
+"""Seconds a case may take (each takes about half a second)."""
+
+TIMED_OUT = 1000
+"""The exit code recorded for a case that ran past :data:`TIMEOUT` (and was killed)."""
 
 
 @dataclass(frozen=True)
@@ -78,6 +82,8 @@ def _run(case: dict[str, Any], pycache: Path) -> Outcome:
                 errors="replace",
                 timeout=TIMEOUT,
             )
+        except subprocess.TimeoutExpired as err:
+            return Outcome(TIMED_OUT, str(err.stdout or ""), f"timed out after {TIMEOUT} s")
         finally:
             if lock_fd is not None:
                 os.close(lock_fd)
