@@ -19,6 +19,7 @@ import copy
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -622,3 +623,147 @@ def test_key_script_raw_bytes(data: bytes) -> None:
             load_key_script(path)
         except Exception as err:
             one_line_error(err)
+
+
+# ---------------------------------------------------------------------------------------------
+# Monte Carlo specs
+# ---------------------------------------------------------------------------------------------
+
+MC_DIR = ROOT / "experiments" / "montecarlo"
+MC_SPEC_FILES = sorted(MC_DIR.glob("*.yaml"))
+
+
+def _check_valid_mc_spec(spec: Any, tmp: Path) -> None:
+    """A spec the loader accepted goes on into seeding and the results store (where a master
+    seed of 2**70 used to raise OverflowError after the first trial)."""
+    from navstack.experiments.runner import make_tasks
+    from navstack.experiments.seeding import trial_seeds
+    from navstack.experiments.store import ResultStore
+
+    assert 1 <= spec.total <= 1_000_000
+    for index in (0, spec.total - 1):
+        seeds = trial_seeds(spec.master_seed, index)
+        assert all(0 <= s < 2**32 for s in (seeds.sample, seeds.sim, seeds.planner))
+    assert len(make_tasks(spec, list(range(min(spec.total, 3))))) >= 1
+    with ResultStore(tmp / "r.sqlite", lock=True) as store:
+        store.register_spec(
+            spec_hash=spec.spec_hash,
+            name=spec.name,
+            kind=spec.kind,
+            source=spec.source,
+            document=dict(spec.document),
+            total=spec.total,
+        )
+        row = {
+            "spec_hash": spec.spec_hash,
+            "spec_name": spec.name,
+            "trial_index": spec.total - 1,
+            "master_seed": spec.master_seed,
+            "status": "error",
+        }
+        store.write([row])
+        assert store.count() == 1
+
+
+@FUZZ
+@given(doc=mutated([_load(p) for p in MC_SPEC_FILES]))
+def test_montecarlo_spec_loader_near_valid(doc: Any) -> None:
+    from navstack.experiments.spec import load_spec, parse_spec
+
+    with tempfile.TemporaryDirectory() as d:
+        try:
+            spec = parse_spec(doc, "<fuzz>", MC_DIR)
+        except Exception as err:
+            one_line_error(err)
+        else:
+            _check_valid_mc_spec(spec, Path(d))
+        path = Path(d) / "s.yaml"
+        try:
+            path.write_text(yaml.safe_dump(doc, allow_unicode=True), encoding="utf-8")
+        except (yaml.YAMLError, RecursionError):
+            return
+        try:
+            load_spec(path)
+        except Exception as err:
+            one_line_error(err)
+
+
+@FUZZ
+@given(data=raw_bytes(MC_SPEC_FILES))
+def test_montecarlo_spec_loader_raw_bytes(data: bytes) -> None:
+    from navstack.experiments.spec import load_spec
+
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "s.yaml"
+        path.write_bytes(data)
+        try:
+            load_spec(path)
+        except Exception as err:
+            one_line_error(err)
+
+
+def test_montecarlo_spec_loader_bombs_and_huge_numbers(tmp_path: Path) -> None:
+    from navstack.experiments.spec import load_spec
+
+    base = (MC_DIR / "smoke.yaml").read_text(encoding="utf-8")
+    texts = [
+        "[" * 100_000 + "]" * 100_000,
+        "a: &a [1, 1, 1, 1]\nb: &b [*a, *a, *a, *a]\nc: &c [*b, *b, *b, *b]\nlaws: [*c, *c]\n",
+        "!!python/object/apply:os.system ['true']\n",
+        base.replace("master_seed: 7", f"master_seed: {2**64}"),
+        base.replace("master_seed: 7", "master_seed: " + "9" * 5000),
+        base.replace("trials: 5", "trials: 1000000000"),
+        base.replace("batch_size: 4", f"batch_size: {2**70}"),
+    ]
+    for text in texts:
+        path = tmp_path / "s.yaml"
+        path.write_text(text)
+        with pytest.raises(NavstackError) as info:
+            load_spec(path)
+        one_line_error(info.value)
+
+
+# ---------------------------------------------------------------------------------------------
+# Duplicate keys, in every YAML loader
+# ---------------------------------------------------------------------------------------------
+
+_KEY_LINE = re.compile(r"^(\s*)([A-Za-z_][A-Za-z0-9_]*):(\s|$)")
+
+
+def _loaders() -> list[tuple[Path, Any]]:
+    from navstack.experiments.spec import load_spec
+
+    return [
+        *((p, load_map) for p in MAP_FILES),
+        *((p, lambda path: load_preset(str(path))) for p in PRESET_FILES),
+        *((p, load_experiment) for p in SPEC_FILES),
+        *((p, load_spec) for p in MC_SPEC_FILES),
+    ]
+
+
+def _block_key_lines(lines: list[str]) -> list[int]:
+    """Lines holding a block mapping key (not inside a flow collection spanning lines)."""
+    out, depth = [], 0
+    for i, line in enumerate(lines):
+        code = line.split(" #")[0]
+        if depth == 0 and _KEY_LINE.match(line):
+            out.append(i)
+        depth += code.count("{") + code.count("[") - code.count("}") - code.count("]")
+    return out
+
+
+@FUZZ
+@given(data=st.data())
+def test_a_repeated_key_line_is_refused_by_every_loader(data: st.DataObject) -> None:
+    source, loader = data.draw(st.sampled_from(_loaders()))
+    text = source.read_text(encoding="utf-8").replace("../maps/", f"{ROOT}/maps/")
+    lines = text.splitlines(keepends=True)
+    i = data.draw(st.sampled_from(_block_key_lines(lines)))
+    key = _KEY_LINE.match(lines[i]).group(2)  # type: ignore[union-attr]
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / source.name
+        path.write_text("".join([*lines[: i + 1], lines[i], *lines[i + 1 :]]), encoding="utf-8")
+        with pytest.raises(NavstackError) as info:
+            loader(path)
+    one_line_error(info.value)
+    assert f"duplicate key {key!r} on lines {i + 1} and {i + 2}" in str(info.value)
