@@ -31,18 +31,18 @@ import time
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from navstack.experiments.backends import Backend, DaskBackend, ProcessPoolBackend
 from navstack.experiments.runner import run_spec
 from navstack.experiments.spec import MonteCarloSpec, parse_spec
 from navstack.experiments.store import TIMING_COLUMNS, ResultStore
+from navstack.yamlsafe import load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def _spec(path: Path, trials: int, batch: int) -> MonteCarloSpec:
-    doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    doc = load_yaml(path.read_text(encoding="utf-8"))
+    assert isinstance(doc, dict), path
     doc["trials"], doc["batch_size"] = trials, batch
     return parse_spec(doc, str(path), path.parent)
 

@@ -284,9 +284,22 @@ from navstack.world.mapfile import parse_map
 
 cfg = PlannerConfig(time_budget=0.05)
 run = RunSpec(sim=SimConfig(duration=0.1))
+def run_preset(doc):
+    from dataclasses import replace
+    from navstack.planning.presets import parse_preset
+    from navstack.world.mapfile import load_map
+    config = parse_preset(doc)
+    config = replace(config, time_budget=min(config.time_budget, 0.05), iterations=None)
+    plan_map(load_map("maps/fig3_1.yaml"), config)
+
+
 for line in sys.stdin:
     doc = json.loads(line)
     try:
+        if isinstance(doc, dict) and "__preset__" in doc:
+            run_preset(doc["__preset__"])
+            print("ok", flush=True)
+            continue
         spec = parse_map(doc)
         world = World.from_map(spec, include_unplanned=True)
         world.clearance(spec.start)
@@ -483,11 +496,14 @@ def test_map_loader_deep_nesting_and_bombs(tmp_path: Path) -> None:
 
 @FUZZ
 @given(doc=mutated([_load(p) for p in PRESET_FILES]))
-def test_preset_loader_near_valid(doc: Any) -> None:
+def test_preset_loader_near_valid(doc: Any, worker: _Worker) -> None:
     try:
         parse_preset(doc)
     except Exception as err:
         one_line_error(err)
+    else:  # a valid preset goes on into OMPL (a short plan, in the worker process)
+        outcome = worker.check({"__preset__": json.loads(json.dumps(doc, default=str))})
+        assert outcome in ("ok", "error"), f"{outcome} for {doc!r}"
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / "p.yaml"
         try:

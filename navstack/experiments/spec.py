@@ -231,9 +231,7 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
     kind = get_kind(kind_name)
     master = P.whole(doc.get("master_seed", 0), top.key("master_seed"), maximum=MAX_SEED)
     trials = P.whole(doc.get("trials", 100), top.key("trials"), minimum=1, maximum=MAX_TRIALS)
-    batch = P.whole(
-        doc.get("batch_size", 20), top.key("batch_size"), minimum=1, maximum=MAX_TRIALS
-    )
+    batch = P.whole(doc.get("batch_size", 20), top.key("batch_size"), minimum=1, maximum=MAX_TRIALS)
     scenarios = P.names(doc["scenarios"], top.key("scenarios"))
     laws = P.names(doc["laws"], top.key("laws"))
     planners = P.names(doc["planners"], top.key("planners"))

@@ -517,9 +517,7 @@ def parse_map(data: object, source: str = "<memory>") -> MapSpec:
     _check_keys(start, ("position",), ("heading_deg",), at_start)
     heading = _angle(start, "heading_deg", at_start)
 
-    count = sum(
-        len(v) for v in (top.get("obstacles"), top.get("unplanned")) if isinstance(v, list)
-    )
+    count = sum(len(v) for v in (top.get("obstacles"), top.get("unplanned")) if isinstance(v, list))
     if count > MAX_OBSTACLES:
         root.key("obstacles").fail(
             f"{count} obstacles (static and unplanned): at most {MAX_OBSTACLES} per map"
