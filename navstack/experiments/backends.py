@@ -20,6 +20,7 @@ import multiprocessing
 import os
 import signal
 import threading
+import warnings
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, TypeVar
@@ -221,9 +222,14 @@ class DaskBackend(Backend):
                     "(pip install cryptography)"
                 ) from None
             # no HTTP routes while the servers start; the listeners are closed just after
-            with dask_config.set(
-                {"distributed.scheduler.http.routes": [], "distributed.worker.http.routes": []}
+            with (
+                dask_config.set(
+                    {"distributed.scheduler.http.routes": [], "distributed.worker.http.routes": []}
+                ),
+                warnings.catch_warnings(),
             ):
+                # the scheduler's listener tries 8787 first (and warns when it is taken)
+                warnings.filterwarnings("ignore", message="Port 8787 is already in use")
                 self._cluster = dist.LocalCluster(
                     n_workers=n,
                     threads_per_worker=1,
