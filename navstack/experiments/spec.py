@@ -55,9 +55,21 @@ from navstack.experiments.kinds.base import NO_PLANNER
 from navstack.experiments.params import Where
 from navstack.planning.presets import PRESET_DIR
 from navstack.registry import unknown_name_message
+from navstack.yamlsafe import DuplicateKeyError, load_yaml
 
 REPO_ROOT = PRESET_DIR.parent
 """The repository root (scenario paths are also looked up from here)."""
+
+MAX_TRIALS = 1_000_000
+"""Most trials one spec may hold (``trials`` x combinations): a batch keeps its pending trial
+list and its tasks in memory (about 1 kB per trial)."""
+
+MAX_SEED = 2**63 - 1
+"""Largest master seed: SQLite's INTEGER is a signed 64-bit number (``SeedSequence`` takes
+any whole number >= 0)."""
+
+MAX_NAME_LENGTH = 100
+"""Longest spec name, characters (it names the default database file)."""
 
 DEFAULT_LAYER = "shared"
 """The avoidance layer of a spec without ``layers:`` (the thesis's shared controller)."""
@@ -185,8 +197,14 @@ sets them keeps the hash (and the trials) of its committed report."""
 
 
 def _hashed(params: dict[str, Any]) -> dict[str, Any]:
-    """``params`` without the :data:`_UNHASHED` entries."""
-    return {k: v for k, v in params.items() if (k, v) not in _UNHASHED}
+    """``params`` without the :data:`_UNHASHED` entries, and without how a plan is followed
+    when there is no plan (``use_planner: false``)."""
+    unplanned = params.get("use_planner") is False
+    return {
+        k: v
+        for k, v in params.items()
+        if (k, v) not in _UNHASHED and not (unplanned and k in ("follow", "replan"))
+    }
 
 
 def parse_spec(data: object, source: str = "<memory>", base: Path | None = None) -> MonteCarloSpec:
@@ -214,7 +232,12 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
             top.fail(f"missing key {key!r}")
     name = doc["name"]
     if not isinstance(name, str) or not name.replace("_", "").replace("-", "").isalnum():
-        top.key("name").fail(f"expected a name of letters, digits, '-' and '_', got {name!r}")
+        top.key("name").fail(f"expected a name of letters, digits, '-' and '_', got {name!r:.60}")
+    if len(name) > MAX_NAME_LENGTH or not name.isascii():
+        top.key("name").fail(
+            f"expected at most {MAX_NAME_LENGTH} ASCII letters, digits, '-' and '_', got "
+            f"{len(name)} characters"
+        )
     description = doc.get("description", "")
     if not isinstance(description, str):
         top.key("description").fail("expected a string")
@@ -224,9 +247,9 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
             unknown_name_message("trial kind", str(kind_name), TRIAL_KINDS.names())
         )
     kind = get_kind(kind_name)
-    master = P.whole(doc.get("master_seed", 0), top.key("master_seed"))
-    trials = P.whole(doc.get("trials", 100), top.key("trials"), minimum=1)
-    batch = P.whole(doc.get("batch_size", 20), top.key("batch_size"), minimum=1)
+    master = P.whole(doc.get("master_seed", 0), top.key("master_seed"), maximum=MAX_SEED)
+    trials = P.whole(doc.get("trials", 100), top.key("trials"), minimum=1, maximum=MAX_TRIALS)
+    batch = P.whole(doc.get("batch_size", 20), top.key("batch_size"), minimum=1, maximum=MAX_TRIALS)
     scenarios = P.names(doc["scenarios"], top.key("scenarios"))
     laws = P.names(doc["laws"], top.key("laws"))
     planners = P.names(doc["planners"], top.key("planners"))
@@ -238,6 +261,12 @@ def parse_spec(data: object, source: str = "<memory>", base: Path | None = None)
         planners = (NO_PLANNER,)
     overrides = _overrides(doc.get("overrides", {}) or {}, kind.params, top.key("overrides"))
 
+    combinations = len(scenarios) * len(laws) * len(planners) * len(layers)
+    if trials * combinations > MAX_TRIALS:
+        top.key("trials").fail(
+            f"{trials} trials x {combinations} combination(s) = {trials * combinations}: at "
+            f"most {MAX_TRIALS} trials per spec (split it into several specs)"
+        )
     base = base or Path.cwd()
     cells: list[Cell] = []
     prints: list[object] = []
@@ -335,8 +364,10 @@ def load_spec(path: str | Path) -> MonteCarloSpec:
     except (OSError, UnicodeDecodeError) as err:
         where.fail(f"cannot read the spec: {getattr(err, 'strerror', None) or err}")
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
+        data = load_yaml(text)
+    except DuplicateKeyError as err:
+        where.fail(str(err))
+    except (yaml.YAMLError, ValueError, RecursionError) as err:
         mark = getattr(err, "problem_mark", None)
         line = f"line {mark.line + 1}: " if mark is not None else ""
         problem = getattr(err, "problem", None) or type(err).__name__

@@ -3,7 +3,9 @@ the report writers and the figures (:mod:`navstack.viz`) share. No file output, 
 
 from __future__ import annotations
 
+import json
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -241,3 +243,40 @@ class LayerStats:
         """``scenario / layer`` (plus ``(outside)`` outside the assumptions)."""
         base = f"{self.scenario} / {self.layer}"
         return base if self.within else f"{base} (outside)"
+
+
+def row_clearance(row: Mapping[str, Any]) -> float | None:
+    """A trial row's min clearance minus r, m; ``-inf`` when it was not finite; ``None`` when
+    the trial measured none (nothing was executed).
+
+    SQLite stores a NaN as NULL, so a NULL column is looked up in the row's ``metrics`` JSON,
+    which keeps NaN and inf: a clearance the trial measured but that is not a finite number is
+    never counted as safe.
+    """
+    m = row.get("min_clearance_minus_r")
+    if m is None:
+        text = row.get("metrics")
+        try:
+            metrics = json.loads(text) if isinstance(text, str) else text
+        except ValueError:
+            metrics = None
+        if not isinstance(metrics, Mapping) or "min_clearance_minus_r" not in metrics:
+            return None
+        m = metrics["min_clearance_minus_r"]
+        if m is None:
+            return -math.inf
+    try:
+        value = float(m)
+    except (TypeError, ValueError):
+        return -math.inf
+    return value if math.isfinite(value) else -math.inf
+
+
+def is_violation(row: Mapping[str, Any]) -> bool:
+    """Whether a trial entered an avoidance region: status ``avoidance_violation`` or
+    ``collision``, or a min clearance minus r below -:data:`VIOLATION_TOLERANCE` or not
+    finite (see :func:`row_clearance`)."""
+    if row["status"] in ("avoidance_violation", "collision"):
+        return True
+    m = row_clearance(row)
+    return m is not None and m < -VIOLATION_TOLERANCE

@@ -106,7 +106,7 @@ class UnicycleKind:
         }
 
     def plan_figures(self, spec: MapSpec, plan: PlanResult) -> dict[str, Any]:
-        from navstack import viz  # plotting only at the edge
+        from navstack.viz import planning as viz  # plotting only at the edge
 
         return {"plan.png": viz.plan_figure(spec, plan)}
 
@@ -117,8 +117,8 @@ class UnicycleKind:
         sim: Any | None,
         replans: Sequence[Any] = (),
     ) -> dict[str, Any]:
-        from navstack import viz  # plotting only at the edge
         from navstack.robots.unicycle import figures
+        from navstack.viz import planning as viz  # plotting only at the edge
 
         figs: dict[str, Any] = {}
         if plan is not None:
