@@ -310,6 +310,12 @@ def build_parser() -> argparse.ArgumentParser:
         "controller keeps assuming the run's own bounds",
     )
     run.add_argument("--no-figures", action="store_true", help="write metrics and CSVs only")
+    run.add_argument(
+        "--strict",
+        action="store_true",
+        help="refuse a run that falls outside the robot's stated safety assumptions (exit 2); "
+        "without it such a run goes ahead and each assumption it breaks is printed first",
+    )
 
     plan = sub.add_parser(
         "plan",
@@ -441,7 +447,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
     options = {**vars(args), "faults": _faults(args)}
     runs = {law: kind.run_spec(spec, {**options, "law": law}) for law in laws}
     first = next(iter(runs.values()))
+    outside = [line for run in runs.values() for line in kind.check_assumptions(spec, run)]
+    outside = list(dict.fromkeys(outside))  # once each, in order
+    if outside and args.strict:
+        raise ConfigError(
+            f"{spec.source}: outside the {kind.name}'s stated assumptions: " + "; ".join(outside)
+        )
     print(kind.header(spec, first))
+    for line in outside:  # the safety claim does not cover this run: say why, before it runs
+        print(f"  outside the assumptions: {line}")
     if first.faults.active:
         print(f"  faults: {first.faults.label} ({_fault_scope(first.faults)})")
     if args.no_plan:

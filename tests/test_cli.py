@@ -188,3 +188,20 @@ def test_run_takes_an_avoidance_layer_by_name(capsys: pytest.CaptureFixture[str]
     with pytest.raises(SystemExit):
         main(["run", str(MAPS / "fig3_1.yaml"), "--layer", "cbff"])
     assert "invalid choice: 'cbff'" in capsys.readouterr().err
+
+
+def test_run_names_the_assumptions_it_falls_outside_and_strict_refuses(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A valid map with r = 3 m and the default 3 m sensor range: the run is outside the
+    unicycle's assumptions (the sensor does not see one tick of motion beyond the region).
+    ``navstack run`` says so before running; ``--strict`` refuses it with exit 2."""
+    text = (MAPS / "fig3_1.yaml").read_text().replace("robot_radius: 0.5 ", "robot_radius: 3.0 ")
+    bad = tmp_path / "big_r.yaml"
+    bad.write_text(text)
+    assert main(["run", str(bad), "--strict", "--no-plan"]) == 2
+    err = capsys.readouterr().err
+    assert "outside the unicycle's stated assumptions: sensor range" in err and err.count("\n") == 1
+    main(["run", str(bad), "--no-plan", "--duration", "1"])
+    out = capsys.readouterr().out.splitlines()
+    assert out[1].startswith("  outside the assumptions: sensor range")
