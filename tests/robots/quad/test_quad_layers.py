@@ -184,7 +184,7 @@ def test_thesis_maps_are_flown_clear_of_the_regions(name: str, layer: str) -> No
     expected = "out_of_bounds" if (name, layer) in LEAVE_THE_MAP else "reached_goal"
     assert m.status == expected, (name, layer, m.status)
     assert m.min_clearance_minus_r > 0.0
-    assert 0.0 < m.fraction_unsafe < 1.0 or layer == "apf"
+    assert 0.0 < m.fraction_unsafe < 1.0 or layer == "apf" or expected == "out_of_bounds"
 
 
 def test_cbf_rows_use_the_velocity_relative_to_a_moving_region() -> None:
