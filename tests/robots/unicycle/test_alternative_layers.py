@@ -52,7 +52,7 @@ def _run(world: World, layer: object, start: UnicycleState, goal: tuple[float, f
 
 
 def test_registry_names_and_did_you_mean() -> None:
-    assert LAYERS.names() == ["apf", "cbf", "dwa", "shared"]
+    assert {"apf", "cbf", "dwa", "shared"} <= set(LAYERS.names())  # a new layer may join
     assert RunSpec().layer == "shared"
     with pytest.raises(UnknownNameError, match="did you mean 'dwa'"):
         RunSpec(layer="dwaa")
