@@ -46,7 +46,7 @@ lateral_slip_toward:
   disturbance_bound: 0.25
   dt: 0.01
   duration: 12.0
-  enters: true
+  enters: false
   expect: outside_assumptions
   hysteresis: 0.125
   law: sensor_noise
@@ -61,4 +61,6 @@ lateral_slip_toward:
     with a lateral slip of 0.03 m/s (the thesis''s bound), dt 0.01 s (found at 0.005
     s): the guard stops the robot beside the wall in tracking mode and the slip carries
     it 2.3 cm in (0 slip: +12.5 cm); assumption: no lateral slip (the proof''s non-holonomic
-    constraint)'
+    constraint). Since the guard hand-over (issue 14) a braked tracking command switches
+    to avoidance, the robot is no longer parked beside the wall and keeps +11 cm: still
+    outside the assumptions, no longer entering (enters: false)'

@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from navstack.errors import ConfigError
 from navstack.sensors.range_sensor import Detection
@@ -86,6 +87,81 @@ def _interval(c: float, a: float, b: float) -> tuple[float, float] | None:
     return None
 
 
+class GuardOutcome(NamedTuple):
+    """What the guard made of a nominal forward speed.
+
+    Attributes
+    ----------
+    speed : float
+        The guarded forward speed, m/s (see :func:`guard_speed`).
+    binding : tuple of int
+        Indices into the detections whose barrier condition the *nominal* speed breaks (the
+        pieces that made the guard cut it), nearest first as the detections are given.
+    """
+
+    speed: float
+    binding: tuple[int, ...]
+
+
+def guard_check(
+    v: float,
+    omega: float,
+    theta: float,
+    p: Sequence[float],
+    detections: Sequence[Detection],
+    r: float,
+    dt: float,
+    v_limit: float,
+    config: GuardConfig,
+) -> GuardOutcome:
+    """The guarded speed and the pieces that bind (parameters as :func:`guard_speed`).
+
+    Returns
+    -------
+    GuardOutcome
+        ``speed`` is exactly :func:`guard_speed`'s; ``binding`` lists the pieces whose
+        admissible interval excludes the nominal ``v`` (empty when ``v`` is admissible or the
+        guard is off).
+    """
+    if not config.enabled or not detections:
+        return GuardOutcome(v, ())
+    gamma = min(1.0, config.rate * dt)
+    ch, sh = math.cos(theta), math.sin(theta)
+    eta = config.noise_bound
+    a0 = (abs(omega) + config.angular_bound) * dt / 2.0
+    lo, hi = -v_limit, v_limit
+    rows: list[tuple[float, float, float]] = []
+    binding: list[int] = []
+    feasible = True
+    for i, det in enumerate(detections):
+        d = det.distance
+        if d <= 0.0:
+            continue
+        c = ((det.point[0] - p[0]) * ch + (det.point[1] - p[1]) * sh) / d  # cos θ_o
+        a = a0 + eta / max(d, eta) if eta > 0 else a0
+        e = config.forward_bound * (abs(c) + a) + config.lateral_bound
+        b = gamma * (d - r - eta) / dt - e
+        vo = det.velocity
+        if vo[0] or vo[1]:  # a moving piece: its tangent half-plane closes in at n · v_o
+            b -= ((p[0] - det.point[0]) * vo[0] + (p[1] - det.point[1]) * vo[1]) / d
+        rows.append((c, a, b))
+        if v * c + abs(v) * a > b:
+            binding.append(i)
+        iv = _interval(c, a, b)
+        if iv is None:
+            feasible = False
+            continue
+        lo, hi = max(lo, iv[0]), min(hi, iv[1])
+    if feasible and lo <= hi:
+        return GuardOutcome(min(max(v, lo), hi), tuple(binding))
+
+    def worst(u: float) -> float:
+        return max(u * c + abs(u) * a - b for c, a, b in rows)
+
+    candidates = [0.0, -v_limit, v_limit] + [x for x in (lo, hi) if -v_limit <= x <= v_limit]
+    return GuardOutcome(min(candidates, key=worst), tuple(binding))
+
+
 def guard_speed(
     v: float,
     omega: float,
@@ -124,37 +200,4 @@ def guard_speed(
         The guarded forward speed, m/s. When no speed satisfies every piece (the disturbance
         alone could push the robot in), the speed with the smallest worst-case violation.
     """
-    if not config.enabled or not detections:
-        return v
-    gamma = min(1.0, config.rate * dt)
-    ch, sh = math.cos(theta), math.sin(theta)
-    eta = config.noise_bound
-    a0 = (abs(omega) + config.angular_bound) * dt / 2.0
-    lo, hi = -v_limit, v_limit
-    rows: list[tuple[float, float, float]] = []
-    feasible = True
-    for det in detections:
-        d = det.distance
-        if d <= 0.0:
-            continue
-        c = ((det.point[0] - p[0]) * ch + (det.point[1] - p[1]) * sh) / d  # cos θ_o
-        a = a0 + eta / max(d, eta) if eta > 0 else a0
-        e = config.forward_bound * (abs(c) + a) + config.lateral_bound
-        b = gamma * (d - r - eta) / dt - e
-        vo = det.velocity
-        if vo[0] or vo[1]:  # a moving piece: its tangent half-plane closes in at n · v_o
-            b -= ((p[0] - det.point[0]) * vo[0] + (p[1] - det.point[1]) * vo[1]) / d
-        rows.append((c, a, b))
-        iv = _interval(c, a, b)
-        if iv is None:
-            feasible = False
-            continue
-        lo, hi = max(lo, iv[0]), min(hi, iv[1])
-    if feasible and lo <= hi:
-        return min(max(v, lo), hi)
-
-    def worst(u: float) -> float:
-        return max(u * c + abs(u) * a - b for c, a, b in rows)
-
-    candidates = [0.0, -v_limit, v_limit] + [x for x in (lo, hi) if -v_limit <= x <= v_limit]
-    return min(candidates, key=worst)
+    return guard_check(v, omega, theta, p, detections, r, dt, v_limit, config).speed

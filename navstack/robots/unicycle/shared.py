@@ -11,6 +11,16 @@ Decisions where the thesis is loose (each tested in
   only when both the current heading *and* the goal heading clear every detection by
   ``r + hysteresis``: leaving as soon as the heading is tangent (the literal rule) hands the
   robot to the tracking law, which turns it straight back into the obstacle, and ζ chatters.
+- **Guard hand-over** (beyond the thesis; issue 14). (2.4) tests the heading ray against the
+  current closest point only: a convex piece that curves into the ray (a straight line to the
+  goal grazing a circle by mm to cm) reads "safe", the guard brakes ν to 0 in tracking mode,
+  and nothing there turns the robot: it parks. So in tracking mode the guarded tracking
+  command is computed first; when the guard cuts |ν| by more than ``handover_cut``, the
+  pieces whose barrier condition binds become active and the tick runs in avoidance
+  (ζ = 1) round them. Avoidance entered that way is kept while the guard would still cut
+  the tracking command, or driving along the goal heading (any cut: the exit mirrors the
+  switch's two-heading test, so it does not hand straight back). The guarantee is
+  untouched: the guard still clamps whatever command leaves the tick, in either mode.
 - **Several obstacles unsafe at once.** The nearest piece that makes either heading unsafe
   gives N_L. If the projected direction, followed for ``r + hysteresis``, comes within
   ``r + hysteresis`` of another such piece (farther pieces take over as the nearest one when
@@ -51,7 +61,7 @@ from typing import Literal, NamedTuple
 
 from navstack.errors import ConfigError
 from navstack.robots.unicycle.closing import advance, check_horizon
-from navstack.robots.unicycle.guard import GuardConfig, guard_speed
+from navstack.robots.unicycle.guard import GuardConfig, guard_check
 from navstack.robots.unicycle.laws import TrackingLaw, lyapunov
 from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState, wrap_angle
 from navstack.robots.unicycle.vectors import (
@@ -65,6 +75,9 @@ from navstack.robots.unicycle.vectors import (
     unified_vector,
 )
 from navstack.sensors.range_sensor import Detection
+
+HANDOVER_HOLD = 1e-6
+"""Guard cut, m/s, above which avoidance entered by the guard hand-over is kept."""
 
 FeedForward = Literal["goal", "target", "none"]
 SwitchExit = Literal["goal_clear", "literal"]
@@ -101,6 +114,12 @@ class SharedControllerConfig:
     closing_horizon : float
         ``T`` of the moving-obstacle extension, s (>= 0; 0 turns it off): approaching
         detections are advanced by closing speed × T for the switch and the avoidance law.
+    handover : bool
+        Guard hand-over (beyond the thesis): in tracking, a guard that cuts the forward speed
+        by more than ``handover_cut`` switches to avoidance round the pieces that bind it.
+        False gives the switch (2.4) alone.
+    handover_cut : float
+        Cut of |ν| by the guard, m/s, above which the guard hands over (> 0).
     """
 
     radius: float
@@ -114,13 +133,15 @@ class SharedControllerConfig:
     goal_jump: float = 0.5
     guard: GuardConfig = field(default_factory=GuardConfig)
     closing_horizon: float = 2.0
+    handover: bool = True
+    handover_cut: float = 0.05
 
     def __post_init__(self) -> None:
         if not check_horizon(self.closing_horizon):
             raise ConfigError(
                 f"controller closing_horizon must be >= 0 s, got {self.closing_horizon}"
             )
-        for n in ("radius", "min_lookahead", "v_limit", "omega_limit", "goal_jump"):
+        for n in ("radius", "min_lookahead", "v_limit", "omega_limit", "goal_jump", "handover_cut"):
             v = getattr(self, n)
             if not (math.isfinite(v) and v > 0):
                 raise ConfigError(f"controller {n} must be a positive number, got {v}")
@@ -201,6 +222,21 @@ class ControlInfo(NamedTuple):
     omega_d: float
     v_nominal: float
     obstacle_id: str | None
+
+
+class _Command(NamedTuple):
+    """One candidate command of a tick: the guarded (ν, ω) and what led to it."""
+
+    v: float
+    w: float
+    v_nominal: float
+    eps: tuple[float, float, float]
+    target: Vec2
+    theta_d: float
+    nu_d: float
+    omega_d: float
+    cut: float  # |ν_nominal - ν_guarded|, m/s
+    binding: tuple[int, ...]  # indices of the sensed pieces that bind the guard
 
 
 class SharedController:
@@ -354,25 +390,27 @@ class SharedController:
         obstacle_id = None
         primary_key: tuple[str, int] | None = None
         side = 0
-        if zeta:
+        out: _Command | None = None
+        if not zeta:
+            out = self._command(state, grad_s, 0, pg, memory, dt, goal_velocity, sensed)
+            binding = self._handover(out, memory.zeta, p, theta_g, reach, sensed, dt)
+            if binding:
+                # guard hand-over (beyond the thesis): the tracking command would be braked, so
+                # the pieces that brake it become active and the avoidance law steers round them
+                keys = {(sensed[i].obstacle_id, sensed[i].piece) for i in binding}
+                flags = [(det.obstacle_id, det.piece) in keys for det in detections]
+                zeta = int(any(flags))
+        if zeta or out is None:
             active = [det for det, f in zip(detections, flags, strict=True) if f]
             grad_u, mode, obstacle_id, side = self._avoidance_target(
                 p, theta, grad_s, active, reach, memory
             )
             primary_key = (active[0].obstacle_id, active[0].piece)
             dp = unified_vector(1, grad_u, grad_s)  # (2.9)
-        else:
-            dp = grad_s
-        target: Vec2 = (p[0] + dp[0], p[1] + dp[1])  # (2.10)
-        eps = tracking_error(theta, dp)  # (2.11)
-        theta_d = wrap_angle(theta + eps[2])
-
-        nu_d, omega_d = self._feedforward(memory, zeta, pg, target, theta_d, dt, goal_velocity)
-        v, w = self.law.command(eps, nu_d, omega_d)
-        v = min(max(v, -cfg.v_limit), cfg.v_limit)
-        w = min(max(w, -cfg.omega_limit), cfg.omega_limit)
-        v_nominal = v
-        v = guard_speed(v, w, theta, p, sensed, r, dt, cfg.v_limit, cfg.guard)
+            out = self._command(state, dp, 1, pg, memory, dt, goal_velocity, sensed)
+        eps, target, theta_d = out.eps, out.target, out.theta_d
+        nu_d, omega_d, v_nominal = out.nu_d, out.omega_d, out.v_nominal
+        v, w = out.v, out.w
 
         info = ControlInfo(
             zeta,
@@ -387,6 +425,62 @@ class SharedController:
         )
         new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side)
         return UnicycleCommand(v, w), new_memory, info
+
+    def _handover(
+        self,
+        tracked: _Command,
+        zeta_prev: int,
+        p: Vec2,
+        theta_g: float,
+        reach: float,
+        sensed: Sequence[Detection],
+        dt: float,
+    ) -> tuple[int, ...]:
+        """Indices of the sensed pieces that hand the tick over to avoidance (none: track).
+
+        Entering (previous tick tracking) needs the guard to cut the tracking command by more
+        than ``handover_cut``. Staying (previous tick avoidance) needs any cut of the tracking
+        command, or of driving straight along the goal heading at the law's speed for the
+        goal's distance: that is where the tracking law would turn the robot next, so leaving
+        while it is braked would only hand straight back (the same two headings as the
+        switch's exit test).
+        """
+        cfg = self.config
+        if not cfg.handover:
+            return ()
+        if zeta_prev == 0:
+            return tracked.binding if tracked.cut > cfg.handover_cut else ()
+        if tracked.cut > HANDOVER_HOLD:
+            return tracked.binding
+        v = min(max(self.law.command((reach, 0.0, 0.0), 0.0, 0.0)[0], -cfg.v_limit), cfg.v_limit)
+        g = guard_check(v, 0.0, theta_g, p, sensed, cfg.radius, dt, cfg.v_limit, cfg.guard)
+        return g.binding if abs(v - g.speed) > HANDOVER_HOLD else ()
+
+    def _command(
+        self,
+        state: UnicycleState,
+        dp: Vec2,
+        zeta: int,
+        goal: Vec2,
+        memory: ControllerMemory,
+        dt: float,
+        goal_velocity: Sequence[float] | None,
+        sensed: Sequence[Detection],
+    ) -> _Command:
+        """Error (2.10)-(2.11), feedforward, law and guard for target ``dp`` in mode ``zeta``."""
+        cfg = self.config
+        p: Vec2 = (state.x, state.y)
+        target: Vec2 = (p[0] + dp[0], p[1] + dp[1])  # (2.10)
+        eps = tracking_error(state.theta, dp)  # (2.11)
+        theta_d = wrap_angle(state.theta + eps[2])
+        nu_d, omega_d = self._feedforward(memory, zeta, goal, target, theta_d, dt, goal_velocity)
+        v, w = self.law.command(eps, nu_d, omega_d)
+        v = min(max(v, -cfg.v_limit), cfg.v_limit)
+        w = min(max(w, -cfg.omega_limit), cfg.omega_limit)
+        g = guard_check(v, w, state.theta, p, sensed, cfg.radius, dt, cfg.v_limit, cfg.guard)
+        return _Command(
+            g.speed, w, v, eps, target, theta_d, nu_d, omega_d, abs(v - g.speed), g.binding
+        )
 
     def _feedforward(
         self,
