@@ -76,6 +76,13 @@ from navstack.robots.unicycle.vectors import (
 )
 from navstack.sensors.range_sensor import Detection
 
+AMBIGUOUS = 0.5
+"""|N_L ∇φ_s| / |∇φ_s| below which (the goal within 30° of the obstacle normal) the side of
+(2.8) is taken as ambiguous and last tick's direction is kept."""
+
+ESCAPE_HEADINGS = 36
+"""Headings tried by the blocked mode's free-direction search (every 10°)."""
+
 HANDOVER_HOLD = 1e-6
 """Guard cut, m/s, above which avoidance entered by the guard hand-over is kept."""
 
@@ -180,6 +187,8 @@ class ControllerMemory(NamedTuple):
         Obstacle piece that set N_L in the previous tick's avoidance.
     side : int
         Which way round ``primary`` the robot went: +1 counter-clockwise, -1 clockwise.
+    escape : float or None
+        Direction of the previous tick's blocked-mode escape, rad (None when not blocked).
     """
 
     zeta: int = 0
@@ -188,6 +197,7 @@ class ControllerMemory(NamedTuple):
     target: Vec2 | None = None
     primary: tuple[str, int] | None = None
     side: int = 0
+    escape: float | None = None
 
 
 class ControlInfo(NamedTuple):
@@ -266,6 +276,7 @@ class SharedController:
         active: list[Detection],
         reach: float,
         memory: ControllerMemory,
+        pieces: Sequence[Detection],
     ) -> tuple[Vec2, Mode, str, int]:
         """Δp in avoidance, from the nearest active piece (2.6)-(2.8) and the rules above."""
         cfg = self.config
@@ -292,9 +303,18 @@ class SharedController:
         horizon = min(reach, rr)
         ccw = 1 if u[0] * tangent[0] + u[1] * tangent[1] > 0 else -1
         order = [(u, ccw), ((-u[0], -u[1]), -ccw)]
+        prev = memory.target if memory.zeta == 1 else None
         if memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
             order.reverse()  # keep going round the way we went last tick: no flip-flopping
-        for tan, side in order:
+        elif (
+            prev is not None
+            and norm < AMBIGUOUS * math.hypot(*grad_s)
+            and (prev[0] - p[0]) * u[0] + (prev[1] - p[1]) * u[1] < 0.0
+        ):
+            # nearly head-on at a new primary piece (two pieces meeting at a corner take turns
+            # as the nearest): keep the direction of last tick's avoidance target
+            order.reverse()
+        for k, (tan, side) in enumerate(order):
             cand = self._tilt(tan, n_hat, d - cfg.radius)
             heading = math.atan2(cand[1], cand[0])
             if not any(
@@ -302,12 +322,74 @@ class SharedController:
                 for o in active[1:]
             ):
                 return (length * cand[0], length * cand[1]), "avoidance", primary.obstacle_id, side
-        nx = sum((p[0] - o.point[0]) / o.distance for o in active)
-        ny = sum((p[1] - o.point[1]) / o.distance for o in active)
-        n = math.hypot(nx, ny)
-        if n < 1e-12:
-            return (0.0, 0.0), "blocked", primary.obstacle_id, 0
-        return (floor * nx / n, floor * ny / n), "blocked", primary.obstacle_id, 0
+            if k == 0:
+                # the chosen side's tangent is blocked: before turning back the other way, a
+                # free heading on the chosen side (a corner: step on into the opening first)
+                e = self._free_direction(p, grad_s, pieces, memory.escape, around=heading)
+                if e is not None:
+                    u_e = (math.cos(e), math.sin(e))
+                    return (floor * u_e[0], floor * u_e[1]), "blocked", primary.obstacle_id, side
+        e = self._free_direction(p, grad_s, pieces, memory.escape)
+        e = e if e is not None else math.atan2(grad_s[1], grad_s[0])
+        return (floor * math.cos(e), floor * math.sin(e)), "blocked", primary.obstacle_id, 0
+
+    def _free_direction(
+        self,
+        p: Vec2,
+        grad_s: Vec2,
+        pieces: Sequence[Detection],
+        previous: float | None,
+        around: float | None = None,
+    ) -> float | None:
+        """Heading of the blocked-mode escape, rad (beyond the thesis; issue 14).
+
+        ``room(u)`` is how far the robot can drive along the unit vector ``u`` before its
+        tangent-plane bound on any sensed convex piece reaches r: with ``n_i`` the piece's
+        outward normal, ``d_i + s n_i·u >= r`` for ``s <= (d_i - r) / max(-n_i·u, 0)`` (the
+        guard's own bound, so the true clearance is at least that). Of ``ESCAPE_HEADINGS``
+        evenly spaced headings, those with ``room >= r + hysteresis`` are free; the free one
+        nearest the goal direction is taken (turning in place toward the side with room, or
+        backing out the way the robot came when only that is free); with none free, the one
+        with the most room. The previous escape is kept while it is still free, so the robot
+        does not dither between two openings. With ``around`` (a heading, rad) only headings
+        within 90° of it count, and None is returned when none of them is free.
+        """
+        cfg = self.config
+        need = cfg.radius + cfg.hysteresis
+        rows = [
+            ((p[0] - o.point[0]) / o.distance, (p[1] - o.point[1]) / o.distance, o.distance)
+            for o in pieces
+            if o.distance > 0.0
+        ]
+
+        def room(h: float) -> float:
+            c, s = math.cos(h), math.sin(h)
+            out = math.inf
+            for nx, ny, d in rows:
+                k = -(nx * c + ny * s)
+                if k > 0.0:
+                    out = min(out, max(d - cfg.radius, 0.0) / k)
+            return out
+
+        def allowed(h: float) -> bool:
+            return around is None or math.cos(h - around) > 0.0
+
+        if previous is not None and allowed(previous) and room(previous) >= need:
+            return previous
+        goal_h = math.atan2(grad_s[1], grad_s[0]) if (grad_s[0] or grad_s[1]) else 0.0
+        best: float | None = None
+        best_key = (-math.inf, -math.inf)
+        for j in range(ESCAPE_HEADINGS):
+            h = wrap_angle(goal_h + 2.0 * math.pi * j / ESCAPE_HEADINGS)
+            if not allowed(h):
+                continue
+            free = room(h)
+            key = (1.0, math.cos(h - goal_h)) if free >= need else (0.0, free)
+            if key > best_key:
+                best, best_key = h, key
+        if around is not None and best_key[0] < 1.0:
+            return None
+        return best
 
     def _tilt(self, u: Vec2, n: Vec2, h: float) -> Vec2:
         """Tangent ``u`` turned toward the outward normal ``n`` when clearance ``h`` is small.
@@ -403,7 +485,7 @@ class SharedController:
         if zeta or out is None:
             active = [det for det, f in zip(detections, flags, strict=True) if f]
             grad_u, mode, obstacle_id, side = self._avoidance_target(
-                p, theta, grad_s, active, reach, memory
+                p, theta, grad_s, active, reach, memory, detections
             )
             primary_key = (active[0].obstacle_id, active[0].piece)
             dp = unified_vector(1, grad_u, grad_s)  # (2.9)
@@ -423,7 +505,8 @@ class SharedController:
             v_nominal,
             obstacle_id,
         )
-        new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side)
+        escape = math.atan2(dp[1], dp[0]) if mode == "blocked" and (dp[0] or dp[1]) else None
+        new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side, escape)
         return UnicycleCommand(v, w), new_memory, info
 
     def _handover(
