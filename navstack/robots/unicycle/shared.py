@@ -24,10 +24,23 @@ Decisions where the thesis is loose (each tested in
 - **Several obstacles unsafe at once.** The nearest piece that makes either heading unsafe
   gives N_L. If the projected direction, followed for ``r + hysteresis``, comes within
   ``r + hysteresis`` of another such piece (farther pieces take over as the nearest one when
-  the robot gets there), the other tangent direction is tried; if both are blocked the robot
-  retreats along the mean of their normals (mode ``"blocked"``).
+  the robot gets there), a free heading on the same side is tried, then the other tangent.
+- **Recovery** (mode ``"blocked"``; beyond the thesis, issue 14). When no tangent is free the
+  robot takes the free heading nearest the goal direction (:meth:`SharedController._free_direction`:
+  room measured on the guard's own tangent-plane bound, every 10°): it turns in place toward
+  the side with room, or backs out the way it came when only that is free. It used to
+  retreat along the mean of the active normals, which in an L-shaped corridor backs the
+  robot down the corridor, or into a wall. Only the target changes: the guard still clamps
+  the command, so the guarantee is the guard's, as in every mode.
 - **Going round.** The side (clockwise or not) taken round a piece is remembered and kept
-  while it stays free, so the robot does not flip between the two tangents tick by tick.
+  while it stays free, so the robot does not flip between the two tangents tick by tick. When
+  the projection is nearly head-on (goal within 30° of the normal) at a different piece (two
+  pieces of a corner take turns as the nearest), the tangent nearer last tick's target
+  direction is kept.
+- **Side choice for movers** (beyond the thesis, issue 14). A primary piece that moves along
+  its tangent faster than ``MOVER_SPEED`` is passed behind: the tangent against its motion,
+  whatever the goal projection says (a crosser faster than the robot otherwise catches it
+  from behind on the side it is heading).
 - **Head-on.** When ∇φ_s is parallel to the obstacle normal, N_L ∇φ_s vanishes. The target
   length is floored at ``min(|∇φ_s|, min_lookahead)`` so the robot keeps moving, and for an
   exactly vanishing projection the tangent nearer the current heading is taken (ties: to the
@@ -75,6 +88,10 @@ from navstack.robots.unicycle.vectors import (
     unified_vector,
 )
 from navstack.sensors.range_sensor import Detection
+
+MOVER_SPEED = 0.05
+"""Speed of a detected piece along its tangent, m/s, above which the avoidance side is chosen
+to pass behind it."""
 
 AMBIGUOUS = 0.5
 """|N_L ∇φ_s| / |∇φ_s| below which (the goal within 30° of the obstacle normal) the side of
@@ -304,7 +321,13 @@ class SharedController:
         ccw = 1 if u[0] * tangent[0] + u[1] * tangent[1] > 0 else -1
         order = [(u, ccw), ((-u[0], -u[1]), -ccw)]
         prev = memory.target if memory.zeta == 1 else None
-        if memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
+        vo = primary.velocity
+        v_tan = vo[0] * u[0] + vo[1] * u[1]  # the piece's own speed along the chosen tangent
+        if abs(v_tan) > MOVER_SPEED:
+            # a moving piece (beyond the thesis): pass behind it, the tangent against its motion
+            if v_tan > 0.0:
+                order.reverse()
+        elif memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
             order.reverse()  # keep going round the way we went last tick: no flip-flopping
         elif (
             prev is not None
