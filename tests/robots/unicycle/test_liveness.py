@@ -17,20 +17,32 @@ plus the guarantee in the recovery (blocked) mode, which goes beyond the thesis.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from navstack.mission import run_mission
 from navstack.robots.unicycle.kind import UnicycleKind
+from navstack.robots.unicycle.loop import simulate
+from navstack.robots.unicycle.model import Unicycle, UnicycleState
 from navstack.robots.unicycle.result import SimResult
-from navstack.robots.unicycle.scenario import RunSpec, run_unicycle
+from navstack.robots.unicycle.scenario import (
+    RunSpec,
+    build_shared_controller,
+    run_unicycle,
+    thesis_disturbance,
+)
+from navstack.robots.unicycle.shared import SharedController
+from navstack.sensors.range_sensor import RangeSensor, RangeSensorConfig
 from navstack.sequencing import SequencerConfig, WaypointSequencer
 from navstack.sim.loop import SimConfig
 from navstack.sim.status import ExitStatus
+from navstack.world.fcl_world import World
 from navstack.world.mapfile import load_map, parse_map
 from navstack.world.spec import MapSpec
 
@@ -202,3 +214,30 @@ def test_fast_crosser_is_passed_behind(direction: float) -> None:
         [], (0.0, 0.0), 0.0, (14.0, 0.0), r=0.35, unplanned=[crosser], low=(-5, -30), high=(20, 30)
     )
     _assert_live_and_safe(_run(spec, "sensor_noise", duration=40.0))
+
+
+def test_without_the_hand_over_the_switch_alone_parks() -> None:
+    """The mechanism of the grazing fix: with ``handover=False`` (the switch (2.4) alone)
+    the robot of :func:`test_fig3_1_sensor_noise_from_where_it_parked` parks in tracking mode
+    with ζ = 0 throughout; with it, it reaches the goal."""
+    spec = _map([_circle(5.0, 5.0)], (5.9, 3.66), math.degrees(1.0), (10.0, 10.0))
+    run = RunSpec(law="sensor_noise", seed=0, sim=SimConfig(duration=40.0))
+    on = build_shared_controller(spec, run)
+    off = SharedController(on.law, dataclasses.replace(on.config, handover=False))
+    world = World.from_map(spec, include_unplanned=True)
+    results = {}
+    for name, controller in (("on", on), ("off", off)):
+        results[name] = simulate(
+            world=world,
+            robot=Unicycle(run.robot),
+            controller=controller,
+            sensor=RangeSensor(RangeSensorConfig(range=run.sensor_range)),
+            start=UnicycleState(spec.start[0], spec.start[1], spec.start_heading),
+            goal=spec.goal,
+            disturbance=thesis_disturbance(run.law, run.disturbance_bound),
+            rng=np.random.default_rng(0),
+            config=run.sim,
+        )
+    assert results["off"].status is ExitStatus.STALLED
+    assert int(results["off"].zeta.max()) == 0
+    _assert_live_and_safe(results["on"])
