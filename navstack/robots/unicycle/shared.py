@@ -11,13 +11,36 @@ Decisions where the thesis is loose (each tested in
   only when both the current heading *and* the goal heading clear every detection by
   ``r + hysteresis``: leaving as soon as the heading is tangent (the literal rule) hands the
   robot to the tracking law, which turns it straight back into the obstacle, and ζ chatters.
+- **Guard hand-over** (beyond the thesis; issue 14). (2.4) tests the heading ray against the
+  current closest point only: a convex piece that curves into the ray (a straight line to the
+  goal grazing a circle by mm to cm) reads "safe", the guard brakes ν to 0 in tracking mode,
+  and nothing there turns the robot: it parks. So in tracking mode the guarded tracking
+  command is computed first; when the guard cuts |ν| by more than ``handover_cut``, the
+  pieces whose barrier condition binds become active and the tick runs in avoidance
+  (ζ = 1) round them. Avoidance entered that way is kept while the guard would still cut
+  the tracking command, or driving along the goal heading (any cut: the exit mirrors the
+  switch's two-heading test, so it does not hand straight back). The guarantee is
+  untouched: the guard still clamps whatever command leaves the tick, in either mode.
 - **Several obstacles unsafe at once.** The nearest piece that makes either heading unsafe
   gives N_L. If the projected direction, followed for ``r + hysteresis``, comes within
   ``r + hysteresis`` of another such piece (farther pieces take over as the nearest one when
-  the robot gets there), the other tangent direction is tried; if both are blocked the robot
-  retreats along the mean of their normals (mode ``"blocked"``).
+  the robot gets there), a free heading on the same side is tried, then the other tangent.
+- **Recovery** (mode ``"blocked"``; beyond the thesis, issue 14). When no tangent is free the
+  robot takes the free heading nearest the goal direction (:meth:`SharedController._free_direction`:
+  room measured on the guard's own tangent-plane bound, every 10°): it turns in place toward
+  the side with room, or backs out the way it came when only that is free. It used to
+  retreat along the mean of the active normals, which in an L-shaped corridor backs the
+  robot down the corridor, or into a wall. Only the target changes: the guard still clamps
+  the command, so the guarantee is the guard's, as in every mode.
 - **Going round.** The side (clockwise or not) taken round a piece is remembered and kept
-  while it stays free, so the robot does not flip between the two tangents tick by tick.
+  while it stays free, so the robot does not flip between the two tangents tick by tick. When
+  the projection is nearly head-on (goal within 30° of the normal) at a different piece (two
+  pieces of a corner take turns as the nearest), the tangent nearer last tick's target
+  direction is kept.
+- **Side choice for movers** (beyond the thesis, issue 14). A primary piece that moves along
+  its tangent faster than ``MOVER_SPEED`` is passed behind: the tangent against its motion,
+  whatever the goal projection says (a crosser faster than the robot otherwise catches it
+  from behind on the side it is heading).
 - **Head-on.** When ∇φ_s is parallel to the obstacle normal, N_L ∇φ_s vanishes. The target
   length is floored at ``min(|∇φ_s|, min_lookahead)`` so the robot keeps moving, and for an
   exactly vanishing projection the tangent nearer the current heading is taken (ties: to the
@@ -51,7 +74,7 @@ from typing import Literal, NamedTuple
 
 from navstack.errors import ConfigError
 from navstack.robots.unicycle.closing import advance, check_horizon
-from navstack.robots.unicycle.guard import GuardConfig, guard_speed
+from navstack.robots.unicycle.guard import GuardConfig, guard_check
 from navstack.robots.unicycle.laws import TrackingLaw, lyapunov
 from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState, wrap_angle
 from navstack.robots.unicycle.vectors import (
@@ -65,6 +88,20 @@ from navstack.robots.unicycle.vectors import (
     unified_vector,
 )
 from navstack.sensors.range_sensor import Detection
+
+MOVER_SPEED = 0.05
+"""Speed of a detected piece along its tangent, m/s, above which the avoidance side is chosen
+to pass behind it."""
+
+AMBIGUOUS = 0.5
+"""|N_L ∇φ_s| / |∇φ_s| below which (the goal within 30° of the obstacle normal) the side of
+(2.8) is taken as ambiguous and last tick's direction is kept."""
+
+ESCAPE_HEADINGS = 36
+"""Headings tried by the blocked mode's free-direction search (every 10°)."""
+
+HANDOVER_HOLD = 1e-6
+"""Guard cut, m/s, above which avoidance entered by the guard hand-over is kept."""
 
 FeedForward = Literal["goal", "target", "none"]
 SwitchExit = Literal["goal_clear", "literal"]
@@ -101,6 +138,12 @@ class SharedControllerConfig:
     closing_horizon : float
         ``T`` of the moving-obstacle extension, s (>= 0; 0 turns it off): approaching
         detections are advanced by closing speed × T for the switch and the avoidance law.
+    handover : bool
+        Guard hand-over (beyond the thesis): in tracking, a guard that cuts the forward speed
+        by more than ``handover_cut`` switches to avoidance round the pieces that bind it.
+        False gives the switch (2.4) alone.
+    handover_cut : float
+        Cut of |ν| by the guard, m/s, above which the guard hands over (> 0).
     """
 
     radius: float
@@ -114,13 +157,15 @@ class SharedControllerConfig:
     goal_jump: float = 0.5
     guard: GuardConfig = field(default_factory=GuardConfig)
     closing_horizon: float = 2.0
+    handover: bool = True
+    handover_cut: float = 0.05
 
     def __post_init__(self) -> None:
         if not check_horizon(self.closing_horizon):
             raise ConfigError(
                 f"controller closing_horizon must be >= 0 s, got {self.closing_horizon}"
             )
-        for n in ("radius", "min_lookahead", "v_limit", "omega_limit", "goal_jump"):
+        for n in ("radius", "min_lookahead", "v_limit", "omega_limit", "goal_jump", "handover_cut"):
             v = getattr(self, n)
             if not (math.isfinite(v) and v > 0):
                 raise ConfigError(f"controller {n} must be a positive number, got {v}")
@@ -159,6 +204,8 @@ class ControllerMemory(NamedTuple):
         Obstacle piece that set N_L in the previous tick's avoidance.
     side : int
         Which way round ``primary`` the robot went: +1 counter-clockwise, -1 clockwise.
+    escape : float or None
+        Direction of the previous tick's blocked-mode escape, rad (None when not blocked).
     """
 
     zeta: int = 0
@@ -167,6 +214,7 @@ class ControllerMemory(NamedTuple):
     target: Vec2 | None = None
     primary: tuple[str, int] | None = None
     side: int = 0
+    escape: float | None = None
 
 
 class ControlInfo(NamedTuple):
@@ -203,6 +251,21 @@ class ControlInfo(NamedTuple):
     obstacle_id: str | None
 
 
+class _Command(NamedTuple):
+    """One candidate command of a tick: the guarded (ν, ω) and what led to it."""
+
+    v: float
+    w: float
+    v_nominal: float
+    eps: tuple[float, float, float]
+    target: Vec2
+    theta_d: float
+    nu_d: float
+    omega_d: float
+    cut: float  # |ν_nominal - ν_guarded|, m/s
+    binding: tuple[int, ...]  # indices of the sensed pieces that bind the guard
+
+
 class SharedController:
     """Switching shared controller: tracks the goal while safe, avoids when not.
 
@@ -230,6 +293,7 @@ class SharedController:
         active: list[Detection],
         reach: float,
         memory: ControllerMemory,
+        pieces: Sequence[Detection],
     ) -> tuple[Vec2, Mode, str, int]:
         """Δp in avoidance, from the nearest active piece (2.6)-(2.8) and the rules above."""
         cfg = self.config
@@ -256,9 +320,24 @@ class SharedController:
         horizon = min(reach, rr)
         ccw = 1 if u[0] * tangent[0] + u[1] * tangent[1] > 0 else -1
         order = [(u, ccw), ((-u[0], -u[1]), -ccw)]
-        if memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
+        prev = memory.target if memory.zeta == 1 else None
+        vo = primary.velocity
+        v_tan = vo[0] * u[0] + vo[1] * u[1]  # the piece's own speed along the chosen tangent
+        if abs(v_tan) > MOVER_SPEED:
+            # a moving piece (beyond the thesis): pass behind it, the tangent against its motion
+            if v_tan > 0.0:
+                order.reverse()
+        elif memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
             order.reverse()  # keep going round the way we went last tick: no flip-flopping
-        for tan, side in order:
+        elif (
+            prev is not None
+            and norm < AMBIGUOUS * math.hypot(*grad_s)
+            and (prev[0] - p[0]) * u[0] + (prev[1] - p[1]) * u[1] < 0.0
+        ):
+            # nearly head-on at a new primary piece (two pieces meeting at a corner take turns
+            # as the nearest): keep the direction of last tick's avoidance target
+            order.reverse()
+        for k, (tan, side) in enumerate(order):
             cand = self._tilt(tan, n_hat, d - cfg.radius)
             heading = math.atan2(cand[1], cand[0])
             if not any(
@@ -266,12 +345,74 @@ class SharedController:
                 for o in active[1:]
             ):
                 return (length * cand[0], length * cand[1]), "avoidance", primary.obstacle_id, side
-        nx = sum((p[0] - o.point[0]) / o.distance for o in active)
-        ny = sum((p[1] - o.point[1]) / o.distance for o in active)
-        n = math.hypot(nx, ny)
-        if n < 1e-12:
-            return (0.0, 0.0), "blocked", primary.obstacle_id, 0
-        return (floor * nx / n, floor * ny / n), "blocked", primary.obstacle_id, 0
+            if k == 0:
+                # the chosen side's tangent is blocked: before turning back the other way, a
+                # free heading on the chosen side (a corner: step on into the opening first)
+                e = self._free_direction(p, grad_s, pieces, memory.escape, around=heading)
+                if e is not None:
+                    u_e = (math.cos(e), math.sin(e))
+                    return (floor * u_e[0], floor * u_e[1]), "blocked", primary.obstacle_id, side
+        e = self._free_direction(p, grad_s, pieces, memory.escape)
+        e = e if e is not None else math.atan2(grad_s[1], grad_s[0])
+        return (floor * math.cos(e), floor * math.sin(e)), "blocked", primary.obstacle_id, 0
+
+    def _free_direction(
+        self,
+        p: Vec2,
+        grad_s: Vec2,
+        pieces: Sequence[Detection],
+        previous: float | None,
+        around: float | None = None,
+    ) -> float | None:
+        """Heading of the blocked-mode escape, rad (beyond the thesis; issue 14).
+
+        ``room(u)`` is how far the robot can drive along the unit vector ``u`` before its
+        tangent-plane bound on any sensed convex piece reaches r: with ``n_i`` the piece's
+        outward normal, ``d_i + s n_i·u >= r`` for ``s <= (d_i - r) / max(-n_i·u, 0)`` (the
+        guard's own bound, so the true clearance is at least that). Of ``ESCAPE_HEADINGS``
+        evenly spaced headings, those with ``room >= r + hysteresis`` are free; the free one
+        nearest the goal direction is taken (turning in place toward the side with room, or
+        backing out the way the robot came when only that is free); with none free, the one
+        with the most room. The previous escape is kept while it is still free, so the robot
+        does not dither between two openings. With ``around`` (a heading, rad) only headings
+        within 90° of it count, and None is returned when none of them is free.
+        """
+        cfg = self.config
+        need = cfg.radius + cfg.hysteresis
+        rows = [
+            ((p[0] - o.point[0]) / o.distance, (p[1] - o.point[1]) / o.distance, o.distance)
+            for o in pieces
+            if o.distance > 0.0
+        ]
+
+        def room(h: float) -> float:
+            c, s = math.cos(h), math.sin(h)
+            out = math.inf
+            for nx, ny, d in rows:
+                k = -(nx * c + ny * s)
+                if k > 0.0:
+                    out = min(out, max(d - cfg.radius, 0.0) / k)
+            return out
+
+        def allowed(h: float) -> bool:
+            return around is None or math.cos(h - around) > 0.0
+
+        if previous is not None and allowed(previous) and room(previous) >= need:
+            return previous
+        goal_h = math.atan2(grad_s[1], grad_s[0]) if (grad_s[0] or grad_s[1]) else 0.0
+        best: float | None = None
+        best_key = (-math.inf, -math.inf)
+        for j in range(ESCAPE_HEADINGS):
+            h = wrap_angle(goal_h + 2.0 * math.pi * j / ESCAPE_HEADINGS)
+            if not allowed(h):
+                continue
+            free = room(h)
+            key = (1.0, math.cos(h - goal_h)) if free >= need else (0.0, free)
+            if key > best_key:
+                best, best_key = h, key
+        if around is not None and best_key[0] < 1.0:
+            return None
+        return best
 
     def _tilt(self, u: Vec2, n: Vec2, h: float) -> Vec2:
         """Tangent ``u`` turned toward the outward normal ``n`` when clearance ``h`` is small.
@@ -354,25 +495,27 @@ class SharedController:
         obstacle_id = None
         primary_key: tuple[str, int] | None = None
         side = 0
-        if zeta:
+        out: _Command | None = None
+        if not zeta:
+            out = self._command(state, grad_s, 0, pg, memory, dt, goal_velocity, sensed)
+            binding = self._handover(out, memory.zeta, p, theta_g, reach, sensed, dt)
+            if binding:
+                # guard hand-over (beyond the thesis): the tracking command would be braked, so
+                # the pieces that brake it become active and the avoidance law steers round them
+                keys = {(sensed[i].obstacle_id, sensed[i].piece) for i in binding}
+                flags = [(det.obstacle_id, det.piece) in keys for det in detections]
+                zeta = int(any(flags))
+        if zeta or out is None:
             active = [det for det, f in zip(detections, flags, strict=True) if f]
             grad_u, mode, obstacle_id, side = self._avoidance_target(
-                p, theta, grad_s, active, reach, memory
+                p, theta, grad_s, active, reach, memory, detections
             )
             primary_key = (active[0].obstacle_id, active[0].piece)
             dp = unified_vector(1, grad_u, grad_s)  # (2.9)
-        else:
-            dp = grad_s
-        target: Vec2 = (p[0] + dp[0], p[1] + dp[1])  # (2.10)
-        eps = tracking_error(theta, dp)  # (2.11)
-        theta_d = wrap_angle(theta + eps[2])
-
-        nu_d, omega_d = self._feedforward(memory, zeta, pg, target, theta_d, dt, goal_velocity)
-        v, w = self.law.command(eps, nu_d, omega_d)
-        v = min(max(v, -cfg.v_limit), cfg.v_limit)
-        w = min(max(w, -cfg.omega_limit), cfg.omega_limit)
-        v_nominal = v
-        v = guard_speed(v, w, theta, p, sensed, r, dt, cfg.v_limit, cfg.guard)
+            out = self._command(state, dp, 1, pg, memory, dt, goal_velocity, sensed)
+        eps, target, theta_d = out.eps, out.target, out.theta_d
+        nu_d, omega_d, v_nominal = out.nu_d, out.omega_d, out.v_nominal
+        v, w = out.v, out.w
 
         info = ControlInfo(
             zeta,
@@ -385,8 +528,65 @@ class SharedController:
             v_nominal,
             obstacle_id,
         )
-        new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side)
+        escape = math.atan2(dp[1], dp[0]) if mode == "blocked" and (dp[0] or dp[1]) else None
+        new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side, escape)
         return UnicycleCommand(v, w), new_memory, info
+
+    def _handover(
+        self,
+        tracked: _Command,
+        zeta_prev: int,
+        p: Vec2,
+        theta_g: float,
+        reach: float,
+        sensed: Sequence[Detection],
+        dt: float,
+    ) -> tuple[int, ...]:
+        """Indices of the sensed pieces that hand the tick over to avoidance (none: track).
+
+        Entering (previous tick tracking) needs the guard to cut the tracking command by more
+        than ``handover_cut``. Staying (previous tick avoidance) needs any cut of the tracking
+        command, or of driving straight along the goal heading at the law's speed for the
+        goal's distance: that is where the tracking law would turn the robot next, so leaving
+        while it is braked would only hand straight back (the same two headings as the
+        switch's exit test).
+        """
+        cfg = self.config
+        if not cfg.handover:
+            return ()
+        if zeta_prev == 0:
+            return tracked.binding if tracked.cut > cfg.handover_cut else ()
+        if tracked.cut > HANDOVER_HOLD:
+            return tracked.binding
+        v = min(max(self.law.command((reach, 0.0, 0.0), 0.0, 0.0)[0], -cfg.v_limit), cfg.v_limit)
+        g = guard_check(v, 0.0, theta_g, p, sensed, cfg.radius, dt, cfg.v_limit, cfg.guard)
+        return g.binding if abs(v - g.speed) > HANDOVER_HOLD else ()
+
+    def _command(
+        self,
+        state: UnicycleState,
+        dp: Vec2,
+        zeta: int,
+        goal: Vec2,
+        memory: ControllerMemory,
+        dt: float,
+        goal_velocity: Sequence[float] | None,
+        sensed: Sequence[Detection],
+    ) -> _Command:
+        """Error (2.10)-(2.11), feedforward, law and guard for target ``dp`` in mode ``zeta``."""
+        cfg = self.config
+        p: Vec2 = (state.x, state.y)
+        target: Vec2 = (p[0] + dp[0], p[1] + dp[1])  # (2.10)
+        eps = tracking_error(state.theta, dp)  # (2.11)
+        theta_d = wrap_angle(state.theta + eps[2])
+        nu_d, omega_d = self._feedforward(memory, zeta, goal, target, theta_d, dt, goal_velocity)
+        v, w = self.law.command(eps, nu_d, omega_d)
+        v = min(max(v, -cfg.v_limit), cfg.v_limit)
+        w = min(max(w, -cfg.omega_limit), cfg.omega_limit)
+        g = guard_check(v, w, state.theta, p, sensed, cfg.radius, dt, cfg.v_limit, cfg.guard)
+        return _Command(
+            g.speed, w, v, eps, target, theta_d, nu_d, omega_d, abs(v - g.speed), g.binding
+        )
 
     def _feedforward(
         self,
