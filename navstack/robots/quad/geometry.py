@@ -137,6 +137,15 @@ class Region:
         nearest surface point, shape (3,)."""
         raise NotImplementedError
 
+    def interior_point(self) -> Array | None:
+        """A point inside the obstacle (its centre), shape (3,), m; None if not known.
+
+        Used only to break the tie of a head-on approach (the slide of
+        :func:`~navstack.robots.quad.laws.slide_direction`): sliding away from the centre
+        goes round the nearer side of a convex obstacle.
+        """
+        return None
+
 
 class SphereRegion(Region):
     """Sphere obstacle of radius R grown by r: a sphere of radius ``R + r``.
@@ -168,6 +177,9 @@ class SphereRegion(Region):
 
     def normal(self, q: Array) -> Array:
         return np.asarray((q - self.center) / self.rho, dtype=np.float64)
+
+    def interior_point(self) -> Array | None:
+        return self.center
 
     def signed_distance(self, p: Array) -> tuple[float, Array]:
         w = p - self.center
@@ -268,6 +280,9 @@ class BoxRegion(Region):
 
     def coarse(self, p: Array) -> tuple[Array, float]:
         return self._samples, self._spacing
+
+    def interior_point(self) -> Array | None:
+        return self.center
 
 
 def make_region(obstacle: Obstacle, r: float) -> Region:

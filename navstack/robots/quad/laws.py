@@ -216,17 +216,45 @@ class QuadAvoidanceConfig:
         With ``kind="shared"``: hold p_n's own margin to that condition too, with one obstacle
         as with several (module docstring); False: p_n's row no worse than (5.9), and one
         obstacle gets (5.9) unchanged.
+    slide : bool
+        With ``kind="shared"``: add the tangential wish of the slide (beyond the thesis,
+        module docstring) to the QP's objective, so that a wide obstacle met head-on is passed
+        along its surface; the barrier rows stay the constraints. False: the objective is
+        U_n,max alone, as before.
+    slide_speed : float or None
+        Speed along the surface the slide's wish aims at, m/s (> 0); None: half the smallest
+        component of the velocity cut-off (1 m/s without one).
+    slide_gain : float
+        Gain of the slide's wish on the tangential velocity error and on a retreat from the
+        surface, 1/s (> 0).
+    slide_memory : float
+        How long after an avoidance episode ends its slide's side is kept for the next one,
+        s (>= 0): tracking toward a goal behind a wide obstacle brings the robot back before
+        it has passed the edge, and the next episode must not choose afresh (the goal's
+        projection then points back).
     """
 
     kind: AvoidanceKind = "shared"
     rate: float = 2.0
     hold_pn: bool = True
+    slide: bool = True
+    slide_speed: float | None = None
+    slide_gain: float = 2.0
+    slide_memory: float = 3.0
 
     def __post_init__(self) -> None:
         if self.kind not in ("shared", "thesis"):
             raise ConfigError(f"avoidance kind must be shared or thesis, got {self.kind!r}")
         if not (math.isfinite(self.rate) and self.rate > 0):
             raise ConfigError(f"avoidance rate must be > 0, got {self.rate}")
+        if self.slide_speed is not None and not (
+            math.isfinite(self.slide_speed) and self.slide_speed > 0
+        ):
+            raise ConfigError(f"slide_speed must be > 0, got {self.slide_speed}")
+        if not (math.isfinite(self.slide_gain) and self.slide_gain > 0):
+            raise ConfigError(f"slide_gain must be > 0, got {self.slide_gain}")
+        if not (math.isfinite(self.slide_memory) and self.slide_memory >= 0):
+            raise ConfigError(f"slide_memory must be >= 0, got {self.slide_memory}")
 
 
 _TAU = 1e-4
@@ -287,6 +315,7 @@ def shared_avoidance_command(
     alpha_max: float,
     rate: float,
     hold_pn: bool = True,
+    wish: Array | None = None,
 ) -> tuple[Array, str]:
     """The avoidance command with obstacles near their thresholds (module docstring).
 
@@ -309,15 +338,21 @@ def shared_avoidance_command(
     hold_pn : bool
         Row 0 (p_n) held to ``ġ_n >= -κ g_n`` like the others while ``g_n >= 0``; False (or
         ``g_n < 0``): no worse than (5.9).
+    wish : ndarray, shape (3,), optional
+        What the objective aims at instead of ``u_n``, m/s²: ``U_n,max`` plus the slide's
+        tangential wish (:func:`slide_wish`). The rows are the same; only the objective moves.
+        None: ``u_n`` (the command without the slide).
 
     Returns
     -------
     u : ndarray, shape (3,)
-        Command within ``±u_max``, m/s²: ``u_n`` itself when it meets every condition.
-    how : {"thesis", "closest", "maxmin"}
+        Command within ``±u_max``, m/s²: ``u_n`` itself when it meets every condition (and no
+        ``wish`` is given), ``wish`` itself when it lies in the box and meets them.
+    how : {"thesis", "slide", "closest", "maxmin"}
         ``u_n`` unchanged (it meets every condition, or a margin is not finite: the box does
-        not beat α along some direction, outside assumption 2); the closest command that meets
-        them; or, none meeting them all, the max-min of their slacks.
+        not beat α along some direction, outside assumption 2); ``wish`` unchanged; the
+        closest command to ``wish`` (or ``u_n``) that meets them; or, none meeting them all,
+        the max-min of their slacks (closest to ``u_n`` among those: no slide).
     """
     margins = np.asarray(margins, dtype=float)
     if not np.all(np.isfinite(margins)):  # ||U_k,max|| <= α somewhere: no finite margin (5.2)
@@ -331,17 +366,23 @@ def shared_avoidance_command(
     if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
         floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
     need = floor - c + worst_delta  # rows: grad_k · u >= need_k
-    if np.all(grad @ u_n >= need - 1e-12):
-        return u_n, "thesis"
+    if wish is None:
+        target = u_n
+        if np.all(grad @ u_n >= need - 1e-12):
+            return u_n, "thesis"
+    else:
+        target = np.asarray(wish, dtype=np.float64)
+        if np.all(np.abs(target) <= u_max) and np.all(grad @ target >= need - 1e-12):
+            return target, "slide"
     eye = np.eye(3)
     box_c = np.vstack([eye, -eye])
     box_b = np.concatenate([-u_max, -u_max])
-    scale = 1.0 / np.asarray(u_max, dtype=float) ** 2  # distance to U_n,max in units of u_max
+    scale = 1.0 / np.asarray(u_max, dtype=float) ** 2  # distance to the target in units of u_max
     how = "closest"
     try:
         sol = quadprog.solve_qp(
             np.diag(scale),
-            scale * u_n,
+            scale * target,
             np.vstack([grad, box_c]).T,
             np.concatenate([need, box_b]),
             0,
@@ -358,6 +399,146 @@ def shared_avoidance_command(
         ][:3]
     u = np.clip(np.asarray(sol, dtype=np.float64), -u_max, u_max)
     return u, how
+
+
+SLIDE_PICK = 0.05
+"""Smallest ``||P ĝ||`` (the sine of the angle between the goal direction and the normal) at
+which the goal's projection picks the slide's side; below it the approach counts as head-on."""
+
+SLIDE_KEEP = 0.5
+"""Smallest length of the previous slide direction projected onto the current tangent plane
+for it to be kept (the plane turned by less than 60°)."""
+
+SLIDE_OFFSET = 0.05
+"""Smallest offset of the robot from the obstacle's centre, across the normal (m), that picks
+the side of a head-on slide; the disturbance moves a robot flying straight by millimetres."""
+
+
+def slide_direction(
+    normal: Array,
+    position: Array,
+    goal: Array,
+    previous: Array | None = None,
+    interior: Array | None = None,
+) -> Array:
+    """Unit direction of the slide along the surface at p_n (beyond the thesis).
+
+    The slide runs in the surface's tangent plane at p_n, ``P = I - n nᵀ`` with ``n`` the
+    outward surface normal there (on a flat face: the face's plane, wherever along it the
+    velocity puts p_n). In order:
+
+    1. the previous tick's direction, projected onto the plane, while it keeps at least
+       :data:`SLIDE_KEEP` of its length: the side is chosen once per avoidance episode. (On a
+       flat plate the goal's projection points back toward the goal's line as the robot
+       slides off it; following it afresh every tick would stop the robot there.)
+    2. the goal direction's projection ``P ĝ`` if ``||P ĝ|| >= SLIDE_PICK``: the side nearer
+       the goal;
+    3. head-on (``||P ĝ|| < SLIDE_PICK``), the tie-break: away from the obstacle's centre
+       ``c``, ``P (p - c)``, if at least :data:`SLIDE_OFFSET` long (the nearer edge of a plate
+       met off its centre; the robot's position, not p_n, which the search knows to 1 cm);
+       else the horizontal direction to the left of the goal direction, ``P (e_z × ĝ)`` (the
+       unicycle's "ties to the left"); else ``P e_x``, then ``P e_y``. Deterministic: the
+       velocity, which carries the disturbance's noise, is not used.
+
+    Parameters
+    ----------
+    normal : ndarray, shape (3,)
+        Outward unit normal of the avoidance-region surface at p_n.
+    position : ndarray, shape (3,)
+        Robot position, m.
+    goal : ndarray, shape (3,)
+        The tracking reference's position, m.
+    previous : ndarray, shape (3,), optional
+        The slide direction of the previous tick of this avoidance episode.
+    interior : ndarray, shape (3,), optional
+        A point inside p_n's obstacle (its centre), m.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        Unit vector normal to ``normal``.
+    """
+    n = normal / float(np.linalg.norm(normal))
+
+    def tangent(x: Array) -> Array:
+        return np.asarray(x - float(x @ n) * n, dtype=np.float64)
+
+    if previous is not None:
+        t = tangent(previous)
+        if float(np.linalg.norm(t)) >= SLIDE_KEEP:
+            return t / float(np.linalg.norm(t))
+    to_goal = goal - position
+    g = float(np.linalg.norm(to_goal))
+    ghat = to_goal / g if g > 1e-9 else np.zeros(3)
+    choices = [(tangent(ghat), SLIDE_PICK)]
+    if interior is not None:
+        choices.append((tangent(position - interior), SLIDE_OFFSET))
+    left = np.array([-ghat[1], ghat[0], 0.0])  # e_z × ĝ
+    choices += [(tangent(left), 1e-3), (tangent(np.array([1.0, 0.0, 0.0])), 0.1)]
+    for t, least in choices:
+        length = float(np.linalg.norm(t))
+        if length >= least:
+            return t / length
+    t = tangent(np.array([0.0, 1.0, 0.0]))  # n along e_x: e_y is in the plane
+    return t / float(np.linalg.norm(t))
+
+
+SLIDE_BRAKE = 0.1
+"""Approach speed toward p_n (m/s) at and above which the slide's wish brakes with all of
+U_n,max; below it the wish's share of U_n,max falls linearly to none at rest."""
+
+
+def slide_wish(
+    u_n: Array,
+    direction: Array,
+    normal: Array,
+    position: Array,
+    p_n: Array,
+    velocity: Array,
+    speed: float,
+    gain: float,
+) -> Array:
+    """What the slide's objective aims at, m/s², shape (3,):
+    ``β U_n,max + gain (speed t - v_T) - gain max(v · n, 0) n``.
+
+    ``β = clip(v · e / SLIDE_BRAKE, 0, 1)``, ``e`` the unit vector from the robot to p_n:
+    all of U_n,max (5.9) while the robot approaches p_n (``||v|| cos θ_n`` of (5.2) above
+    :data:`SLIDE_BRAKE`), none once that approach has stopped ((5.9) would go on pushing the
+    robot away, out of avoidance, and tracking would bring it back: the bounce in front of a
+    wide obstacle). ``v_T = P v`` is the velocity's component in the surface's tangent plane
+    (``P = I - n nᵀ``): the second term drives the speed along ``t`` to ``speed`` and damps
+    the rest of the tangential velocity. The third damps a retreat from the surface (a
+    robot drifting off the surface leaves avoidance half-way along a wide obstacle and
+    tracking brings it back; at rest along ``n`` it is zero, so the wish never pulls toward
+    the surface). This is only the objective: the barrier rows of
+    :func:`shared_avoidance_command` decide how much of it the margins allow, and they are
+    what keeps (5.2).
+
+    Parameters
+    ----------
+    u_n : ndarray, shape (3,)
+        U_n,max (5.9), m/s².
+    direction : ndarray, shape (3,)
+        The slide direction ``t`` (:func:`slide_direction`).
+    normal : ndarray, shape (3,)
+        Outward unit surface normal at p_n.
+    position, p_n : ndarray, shape (3,)
+        Robot position and worst point, m.
+    velocity : ndarray, shape (3,)
+        Robot velocity, m/s.
+    speed : float
+        Target speed along ``t``, m/s.
+    gain : float
+        1/s.
+    """
+    w = p_n - position
+    d = float(np.linalg.norm(w))
+    toward = float(velocity @ w) / d if d > 1e-9 else -float(velocity @ normal)
+    beta = min(max(toward / SLIDE_BRAKE, 0.0), 1.0)
+    v_n = float(velocity @ normal)
+    v_t = velocity - v_n * normal
+    retreat = max(v_n, 0.0) * normal
+    return np.asarray(beta * u_n + gain * (speed * direction - v_t - retreat), dtype=np.float64)
 
 
 def lyapunov(error: Array) -> float:

@@ -67,6 +67,7 @@ from numpy.typing import NDArray
 from navstack.errors import ConfigError
 from navstack.robots.quad.geometry import (
     ClosestPoint,
+    Region,
     braking_margin,
     closest_point,
     coarse_error_bound,
@@ -80,6 +81,8 @@ from navstack.robots.quad.laws import (
     avoidance_command,
     lyapunov,
     shared_avoidance_command,
+    slide_direction,
+    slide_wish,
     tracking_command,
 )
 from navstack.robots.quad.sensing import Candidate
@@ -178,11 +181,20 @@ class QuadMemory:
         set-ups have two mirror minima; alternating between them would make U_n,max chatter).
     obstacle_id : str
         Obstacle of ``p_n``.
+    slide : ndarray or None
+        The slide direction of the last avoidance tick (unit, shape (3,); None: no slide):
+        its side is kept for the rest of the episode and, for
+        ``QuadAvoidanceConfig.slide_memory`` s after it, for the next one
+        (:func:`~navstack.robots.quad.laws.slide_direction`).
+    slide_time : float
+        Time of that tick, s.
     """
 
     zeta: int = 0
     p_n: Array | None = None
     obstacle_id: str = ""
+    slide: Array | None = None
+    slide_time: float = -math.inf
 
 
 @dataclass(frozen=True, slots=True)
@@ -258,6 +270,11 @@ class QuadSharedController:
         else:
             self._brake_decel = self._u_min - self.alpha_max
         self._vcap = math.sqrt(sum(x * x for x in m.v_max)) if m.v_max is not None else math.inf
+        av = config.avoidance
+        if av.slide_speed is not None:
+            self._slide_speed = av.slide_speed
+        else:
+            self._slide_speed = 0.5 * min(m.v_max) if m.v_max is not None else 1.0
 
     def initial_memory(self) -> QuadMemory:
         """Memory at the start of a run (tracking)."""
@@ -473,6 +490,7 @@ class QuadSharedController:
         else:
             margin, zeta, worst = self._exit_test(p, v, t, reference, candidates, dt, u_s, memory)
         near: list[ClosestPoint] = []
+        slide: Array | None = None
         if zeta == 1:  # the avoidance law needs p_n at the current state
             worst = self._sticky(p, v, candidates, memory) if memory.zeta == 1 else None
             if worst is None:
@@ -504,6 +522,31 @@ class QuadSharedController:
                 and not np.any(v_o)
             )
             if near or hold:  # obstacles near their thresholds (quad_laws)
+                wish = None
+                # the slide (beyond the thesis): U_n,max plus a tangential wish as the QP's
+                # objective, the same barrier rows as its constraints; static obstacles only
+                if (
+                    self.config.avoidance.slide
+                    and not np.any(v_o)
+                    and not _any_moving(candidates, [c.obstacle_id for c in near])
+                ):
+                    slide = slide_direction(
+                        normal,
+                        p,
+                        ref.position,
+                        previous=self._previous_slide(memory, t),
+                        interior=_region_of(candidates, oid).interior_point(),
+                    )
+                    wish = slide_wish(
+                        u,
+                        slide,
+                        normal,
+                        p,
+                        p_n,
+                        v,
+                        self._slide_speed,
+                        self.config.avoidance.slide_gain,
+                    )
                 u, _ = shared_avoidance_command(
                     p,
                     v,
@@ -515,6 +558,7 @@ class QuadSharedController:
                     self.alpha_max,
                     self.config.avoidance.rate,
                     hold_pn=hold,
+                    wish=wish,
                 )
             # reference of the unsafe mode: p_n moving with the tangential velocity (section 5.2)
             error = np.concatenate([p_n - p, -(v @ e) * e])
@@ -537,8 +581,19 @@ class QuadSharedController:
             candidates=len(candidates),
         )
         if zeta == 1:
-            return u, QuadMemory(1, p_n.copy(), oid), info
-        return u, QuadMemory(0), info
+            if slide is None:
+                return u, QuadMemory(1, p_n.copy(), oid), info
+            return u, QuadMemory(1, p_n.copy(), oid, slide, t), info
+        return u, QuadMemory(0, slide=memory.slide, slide_time=memory.slide_time), info
+
+    def _previous_slide(self, memory: QuadMemory, t: float) -> Array | None:
+        """The slide direction to keep (None: choose afresh): the last one, within this
+        avoidance episode or ``slide_memory`` s after the last one ended."""
+        if memory.slide is None:
+            return None
+        if memory.zeta == 1 or t - memory.slide_time <= self.config.avoidance.slide_memory:
+            return memory.slide
+        return None
 
     def _sticky(
         self,
@@ -665,9 +720,20 @@ def _velocity_of(cands: Sequence[Candidate], obstacle_id: str) -> Array:
 _ZERO3 = np.zeros(3)
 
 
+def _region_of(cands: Sequence[Candidate], obstacle_id: str) -> Region:
+    """The region of a candidate obstacle by id."""
+    for c in cands:
+        if c.region.obstacle_id == obstacle_id:
+            return c.region
+    raise ValueError(f"p_n on unknown obstacle {obstacle_id!r}")
+
+
+def _any_moving(cands: Sequence[Candidate], obstacle_ids: Sequence[str]) -> bool:
+    """Whether any of the named candidate obstacles moves."""
+    return any(c.moving and c.region.obstacle_id in obstacle_ids for c in cands)
+
+
 def worst_normal(cands: Sequence[Candidate], worst: ClosestPoint) -> Array:
     """Outward normal of the region p_n lies on, shape (3,)."""
-    for c in cands:
-        if c.region.obstacle_id == worst.obstacle_id:
-            return np.asarray(c.region.normal(worst.point[None, :])[0], dtype=np.float64)
-    raise ValueError(f"p_n on unknown obstacle {worst.obstacle_id!r}")
+    region = _region_of(cands, worst.obstacle_id)
+    return np.asarray(region.normal(worst.point[None, :])[0], dtype=np.float64)
