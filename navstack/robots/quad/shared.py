@@ -524,9 +524,12 @@ class QuadSharedController:
             if near or hold:  # obstacles near their thresholds (quad_laws)
                 wish = None
                 # the slide (beyond the thesis): U_n,max plus a tangential wish as the QP's
-                # objective, the same barrier rows as its constraints; static obstacles only
+                # objective, the same barrier rows as its constraints; static obstacles and a
+                # static goal only, and not once p_n's margin is negative ((5.2) has failed)
                 if (
                     self.config.avoidance.slide
+                    and not reference.moving
+                    and worst.margin >= 0.0
                     and not np.any(v_o)
                     and not _any_moving(candidates, [c.obstacle_id for c in near])
                 ):
