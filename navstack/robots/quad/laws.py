@@ -42,6 +42,37 @@ outside the assumptions: a weaker plant, a late or missed reading), and p_n's ro
 that is wrong by then, did worse there (the accel fault at 0.75 u_max on Fig 6.3: 100 % of 42
 trials entered the region against none). ``hold_pn=False`` is the earlier rule: p_n's row no
 worse than (5.9) at any margin.
+
+The slide (``QuadAvoidanceConfig.slide``, the default; beyond the thesis). (5.9) brakes along
+U_n only: its command has no component tangential to the surface (section 5.4.1 uses exactly
+that, ``r̈_i = 0``, in its stability argument), so a quad flying straight at a plate much wider
+than its sensing ball toward a goal behind it brakes, backs off until the switch lets tracking
+take over, comes back and brakes again, until the run ends. With the slide the QP's
+*objective* moves, its constraints do not: the command is the one closest (in units of u_max)
+to the wish ``β U_n,max + k (s t - v_T) - k max(v · n, 0) n`` (:func:`slide_wish`) that meets
+every near obstacle's row ``min_δ ġ_k(u) >= -κ g_k``, p_n's included, in the box of limits
+(the same rows as above; when the wish meets them it is the answer). Here ``t`` is a unit
+direction in the surface's tangent plane at p_n (``n`` its outward normal), chosen once per
+avoidance episode and kept ``slide_memory`` s after it (:func:`slide_direction`: the goal
+direction's projection on the plane; exactly head-on, away from the obstacle's centre, then
+to the left of the goal direction), ``s`` a slide speed, ``v_T`` the tangential velocity and
+``β`` the share of U_n,max (all of it while the robot approaches p_n, none at rest).
+
+Why it keeps (5.2): the rows are what (5.2) needs in continuous time. ``g_k > 0`` is (5.2)
+for obstacle k's worst point; ``ġ_k >= -κ g_k`` under every ``|δ_i| <= α_i`` keeps ``g_k(t)
+>= g_k(0) e^{-κ t} > 0`` (the comparison lemma), and by the envelope theorem the rate at the
+fixed minimising point is the rate of the minimum over the surface, so it holds for p_n as
+it moves along the plate. The wish only chooses *which* command meeting the rows is flown;
+any command meeting them keeps every near obstacle's (5.2); the obstacles left out of the rows
+have ``g_k`` above ``R / κ``, where every command in the box meets their row (``|ġ_k| <= R``,
+the band of ``QuadSharedController._near``). Where no
+command meets them all the max-min branch is unchanged and ignores the wish. The slide is
+off where the rows are not a model of the truth: p_n's margin below zero ((5.2) has already
+failed: (5.9) alone pushes out), a moving p_n or moving near obstacle (the rows assume static
+points), a moving target (Fig 6.6: a side kept while the target circles to the other one
+left the quad 2 m behind it). Discrete time: the same as for the rows before (the entry test
+starts braking a tick early with a 2 cm margin); measured by the property tests.
+``kind="thesis"`` never reaches this code: (5.9) alone, as before.
 """
 
 from __future__ import annotations

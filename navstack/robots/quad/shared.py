@@ -32,8 +32,12 @@ by the closest command that keeps each of their braking margins, p_n's own inclu
 falling too fast (:func:`~navstack.robots.quad.laws.shared_avoidance_command`; unchanged when
 U_n,max already does; p_n's own row is there because the box of limits makes ``||U_n,max||``
 turn with ``p - p_n``, which (5.9) alone does not account for), and another obstacle whose
-refined margin is below p_n's by more than :data:`TIE` takes over as p_n. The command finally
-goes through the velocity cut-off of section 6.1 (:meth:`QuadSharedController.velocity_cutoff`).
+refined margin is below p_n's by more than :data:`TIE` takes over as p_n. With
+``QuadAvoidanceConfig.slide`` (the default, beyond the thesis) that QP aims at U_n,max plus a
+slide along the surface instead of U_n,max alone, under the same rows, so that a wide obstacle
+met head-on is passed (:mod:`~navstack.robots.quad.laws`); the slide's side is kept in
+:class:`QuadMemory`. The command finally goes through the velocity cut-off of section 6.1
+(:meth:`QuadSharedController.velocity_cutoff`).
 
 Only obstacles that can matter are searched: a surface point can have ``d_k - d_m,k <= c``
 only inside a ball ahead of the robot (:meth:`QuadSharedController.sensing_ball`); FCL
