@@ -12,6 +12,7 @@ the path, so the robot follows the plan's segments and the margin the planner ke
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -93,14 +94,18 @@ class PathFollower:
         seg = np.linalg.norm(np.diff(arr, axis=0), axis=1) if arr.shape[0] > 1 else np.zeros(0)
         self._cum = np.concatenate([[0.0], np.cumsum(seg)])
         self.length = float(self._cum[-1])
+        self._pts = [tuple(float(v) for v in row) for row in arr]
+        self._cl = [float(c) for c in self._cum]
+        self._dim = int(arr.shape[1])
         self._s = 0.0
         self._t: float | None = None
-        self._velocity = np.zeros(arr.shape[1])
+        self._target = self._pts[0]
+        self._velocity: tuple[float, ...] = (0.0,) * self._dim
 
     @property
     def final_goal(self) -> tuple[float, ...]:
         """The last vertex, m."""
-        return tuple(float(v) for v in self.path[-1])
+        return self._pts[-1]
 
     @property
     def arc(self) -> float:
@@ -110,39 +115,49 @@ class PathFollower:
     @property
     def progress(self) -> int:
         """Index of the vertex that ends the target's segment."""
-        if self.path.shape[0] == 1:
+        n = len(self._pts)
+        if n == 1:
             return 0
-        i = int(np.searchsorted(self._cum, self._s, side="right"))
-        return min(max(i, 1), int(self.path.shape[0]) - 1)
+        return min(max(bisect.bisect_right(self._cl, self._s), 1), n - 1)
+
+    def _segment(self, s: float) -> int:
+        """Index i of the segment [i, i + 1] holding arc length ``s``."""
+        return min(max(bisect.bisect_right(self._cl, s) - 1, 0), len(self._pts) - 2)
+
+    def _at(self, s: float) -> tuple[float, ...]:
+        """The point at arc length ``s`` (clamped to the path), m."""
+        pts = self._pts
+        if len(pts) == 1 or s <= 0.0:
+            return pts[0]
+        if s >= self.length:
+            return pts[-1]
+        i = self._segment(s)
+        span = self._cl[i + 1] - self._cl[i]
+        f = (s - self._cl[i]) / span if span > 0 else 0.0
+        a, b = pts[i], pts[i + 1]
+        return tuple(x + f * (y - x) for x, y in zip(a, b, strict=True))
 
     def point(self, s: float) -> NDArray[np.float64]:
         """The point at arc length ``s`` (m, clamped to the path), shape (dim,)."""
-        if self.path.shape[0] == 1 or s <= 0.0:
-            return np.array(self.path[0], dtype=float)
-        if s >= self.length:
-            return np.array(self.path[-1], dtype=float)
-        i = int(np.searchsorted(self._cum, s, side="right")) - 1
-        i = min(i, self.path.shape[0] - 2)
-        span = self._cum[i + 1] - self._cum[i]
-        f = (s - self._cum[i]) / span if span > 0 else 0.0
-        return np.asarray(self.path[i] + f * (self.path[i + 1] - self.path[i]), dtype=float)
+        return np.array(self._at(s), dtype=float)
 
     def project(self, position: Sequence[float], start: float, stop: float) -> float:
         """Arc length in ``[start, stop]`` (m) of the path point nearest ``position``."""
-        p = np.asarray(position[: self.path.shape[1]], dtype=float)
+        pts, cl = self._pts, self._cl
+        p = tuple(float(v) for v in position[: self._dim])
         best_s, best_d = start, math.inf
-        n = self.path.shape[0]
-        i0 = max(int(np.searchsorted(self._cum, start, side="right")) - 1, 0)
-        for i in range(i0, n - 1):
-            s0, s1 = float(self._cum[i]), float(self._cum[i + 1])
+        if len(pts) == 1:
+            return start
+        for i in range(self._segment(start), len(pts) - 1):
+            s0, s1 = cl[i], cl[i + 1]
             if s0 > stop:
                 break
-            a, b = self.path[i], self.path[i + 1]
-            ab = b - a
-            den = float(ab @ ab)
-            f = float((p - a) @ ab) / den if den > 0 else 0.0
+            a, b = pts[i], pts[i + 1]
+            ab = [y - x for x, y in zip(a, b, strict=True)]
+            den = sum(c * c for c in ab)
+            f = sum((q - x) * c for q, x, c in zip(p, a, ab, strict=True)) / den if den else 0.0
             s = min(max(s0 + f * (s1 - s0), start, s0), stop, s1)
-            d = float(np.linalg.norm(self.point(s) - p))
+            d = math.dist(self._at(s), p)
             if d < best_d:
                 best_s, best_d = s, d
         return best_s
@@ -155,35 +170,35 @@ class PathFollower:
         s = self._s
         ahead = self.project(position, s, min(s + cfg.window, self.length))
         s = max(s, ahead)  # the robot passed the target: it jumps to the robot's projection
-        here = np.asarray(position[: self.path.shape[1]], dtype=float)
-        self._velocity = np.zeros(self.path.shape[1])
-        if float(np.linalg.norm(self.point(s) - here)) <= cfg.leash and s < self.length:
+        here = tuple(float(v) for v in position[: self._dim])
+        self._velocity = (0.0,) * self._dim
+        if s < self.length and math.dist(self._at(s), here) <= cfg.leash:
             v = min(cfg.speed, math.sqrt(2.0 * cfg.decel * (self.length - s)))
             s = min(s + v * dt, self.length)
             if s < self.length:
-                self._velocity = v * self._tangent(s)
+                self._velocity = tuple(v * c for c in self._tangent(s))
         self._s = s
-        return tuple(float(v) for v in self.point(s))
+        self._target = self._at(s)
+        return self._target
 
     def remaining(self) -> NDArray[np.float64]:
         """The path still ahead of the target: the target, then the vertices after it, shape
         (k, dim)."""
-        i = int(np.searchsorted(self._cum, self._s, side="right"))
+        i = bisect.bisect_right(self._cl, self._s)
         return np.vstack([self.point(self._s), self.path[i:]])
 
     def goal_velocity(self) -> tuple[float, ...]:
         """The target's velocity at the last call, m/s (zero while it waits or at the end)."""
-        return tuple(float(v) for v in self._velocity)
+        return self._velocity
 
-    def _tangent(self, s: float) -> NDArray[np.float64]:
+    def _tangent(self, s: float) -> tuple[float, ...]:
         """The unit direction of the segment at arc length ``s``."""
-        i = int(np.searchsorted(self._cum, s, side="right")) - 1
-        i = min(max(i, 0), self.path.shape[0] - 2)
-        d = self.path[i + 1] - self.path[i]
-        n = float(np.linalg.norm(d))
-        return np.asarray(d / n if n > 0 else d, dtype=float)
+        i = self._segment(s)
+        a, b = self._pts[i], self._pts[i + 1]
+        n = math.dist(a, b)
+        return tuple((y - x) / n if n > 0 else 0.0 for x, y in zip(a, b, strict=True))
 
     def distance_to_go(self, position: Sequence[float]) -> float:
         """The path left after the target plus the robot's distance to it, m."""
-        here = np.asarray(position[: self.path.shape[1]], dtype=float)
-        return (self.length - self._s) + float(np.linalg.norm(self.point(self._s) - here))
+        here = tuple(float(v) for v in position[: self._dim])
+        return (self.length - self._s) + math.dist(self._target, here)

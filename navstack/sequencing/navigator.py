@@ -150,7 +150,7 @@ class Navigator:
         self._source: PathFollower | WaypointSequencer = goal_source(
             path, self.sequencer, follower=follower
         )
-        self._hist: list[tuple[float, float]] = []
+        self._mark: tuple[float, float] | None = None  # (time, distance to go)
         self._index_offset = 0
         self.replans: list[Replan] = []
         """Every replanning attempt, in order."""
@@ -236,15 +236,12 @@ class Navigator:
         return not path_is_valid(world, rest, self.spec.robot_radius)
 
     def _stalled(self, t: float, position: Sequence[float]) -> bool:
+        """No ``stall_progress`` m of improvement of the distance to go in ``stall_window`` s."""
         to_go = self.distance_to_go(position)
-        hist = self._hist
-        hist.append((t, to_go))
-        window = self.config.stall_window
-        while len(hist) > 1 and hist[1][0] <= t - window:
-            hist.pop(0)
-        if hist[0][0] > t - window:
+        if self._mark is None or to_go < self._mark[1] - self.config.stall_progress:
+            self._mark = (t, to_go)  # progress: the window starts afresh
             return False
-        return hist[0][1] - min(d for _, d in hist) < self.config.stall_progress
+        return t - self._mark[0] >= self.config.stall_window
 
     def _replan(self, t: float, position: Sequence[float], reason: str) -> None:
         spec = self.spec
@@ -253,7 +250,7 @@ class Navigator:
         )
         start = tuple(float(v) for v in position[: spec.dim])
         seed = self.seed + len(self.replans)
-        self._hist = []
+        self._mark = None
         try:
             res = plan_with_margins(
                 world, start, spec.goal, radius=spec.robot_radius, config=self.planner, seed=seed
