@@ -9,9 +9,10 @@ shared controller (preset ``thesis_sim``, 100 Hz). Reported per N (best of ``--r
 - ticks near an obstacle (at least one candidate searched) and ticks in avoidance;
 - one FCL broad-phase distance query (``World.clearance``) at the visited positions, and the
   ratio tick / query, so the figures compare across machines;
-- the control step on avoidance ticks with p_n's own margin held
-  (``QuadAvoidanceConfig.hold_pn``, the default) and without it, replaying the same recorded
-  states, and their ratio.
+- the control step on avoidance ticks, replaying the same recorded states, with the default
+  avoidance command (p_n's own margin held, ``QuadAvoidanceConfig.hold_pn``, and the slide
+  along the surface, ``QuadAvoidanceConfig.slide``), without the slide (the controller before
+  issue 14), and with neither, and the ratios to the last.
 
 Target: at most 100 us per tick at 100 obstacles (report what you measure).
 
@@ -127,9 +128,14 @@ def measure(n: int, repeats: int) -> None:
         t_sense += t1 - t0
         t_ctl += t2 - t1
         t_int += t3 - t2
-    held = {}
-    for hold in (True, False):
-        r2 = replace(run, avoidance=QuadAvoidanceConfig(hold_pn=hold))
+    variants = {
+        "default (hold + slide)": QuadAvoidanceConfig(),
+        "hold, no slide": QuadAvoidanceConfig(slide=False),
+        "neither": QuadAvoidanceConfig(hold_pn=False, slide=False),
+    }
+    held: dict[str, tuple[float, int]] = {}
+    for name, avoidance in variants.items():
+        r2 = replace(run, avoidance=avoidance)
         c2 = build_quad_controller(spec, r2)
         spent, count = math.inf, 0
         for _ in range(repeats):
@@ -144,7 +150,7 @@ def measure(n: int, repeats: int) -> None:
                     total += time.perf_counter() - t0
                     count += 1
             spent = min(spent, total / max(count, 1))
-        held[hold] = (spent, count)
+        held[name] = (spent, count)
     q_best = math.inf
     pts = [tuple(float(x) for x in row) for row in res.position]
     for _ in range(repeats):
@@ -166,11 +172,12 @@ def measure(n: int, repeats: int) -> None:
         f"integrate {t_int / ticks * 1e6:.1f}, record and checks {rest * 1e6:.1f}; "
         f"one FCL distance query {q_best * 1e6:.1f} us (tick / query {best / q_best:.1f})"
     )
-    (on, n_on), (off, n_off) = held[True], held[False]
-    print(
-        f"    control on avoidance ticks: {on * 1e6:.1f} us with the p_n hold ({n_on} ticks),"
-        f" {off * 1e6:.1f} us without ({n_off} ticks): ratio {on / off:.2f}"
-    )
+    base = held["neither"][0]
+    parts = [
+        f"{name} {spent * 1e6:.1f} us ({count} ticks, x{spent / base:.2f})"
+        for name, (spent, count) in held.items()
+    ]
+    print("    control on avoidance ticks: " + "; ".join(parts))
 
 
 def main() -> None:
