@@ -153,10 +153,10 @@ def run_mission(
     result = plan_map(spec, planner, seed=seed, progress=progress)
     if result.status is not PlanStatus.EXACT:
         return MissionResult(plan=result, sim=None, robot=kind.name)
-    if extend_duration:
-        run = kind.suggested_duration(run, result)
     follower = kind.follower(run)
     cfg = replan or ReplanConfig()
+    if extend_duration:  # a replanned route may be longer than the first plan: twice the time
+        run = kind.suggested_duration(run, result, slack=2.0 if cfg.enabled else 1.0)
     if not cfg.enabled:
         source = goal_source(result.path, sequencer, follower=follower)
         return MissionResult(plan=result, sim=kind.simulate(spec, run, source), robot=kind.name)

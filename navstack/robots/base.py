@@ -58,8 +58,9 @@ class RobotKind(Protocol):
         """Its path-following target's settings (speed, leash, deceleration to the goal)."""
         ...
 
-    def suggested_duration(self, run: Any, plan: PlanResult | None) -> Any:
-        """``run`` with its time limit lengthened for a long plan, or ``run`` unchanged."""
+    def suggested_duration(self, run: Any, plan: PlanResult | None, slack: float = 1.0) -> Any:
+        """``run`` with its time limit lengthened for a long plan (``slack`` times the robot's
+        own allowance: replanning may lengthen the route), or ``run`` unchanged."""
         ...
 
     def simulate(self, spec: MapSpec, run: Any, goal: GoalSource | None = None) -> RunResult:

@@ -50,7 +50,7 @@ ALPHA = 0.03
 _UNICYCLE_PARAMS: dict[str, str] = {
     "use_planner": "false: the controller alone, fed the final goal (planner 'none')",
     "duration": "time limit, s (default 120)",
-    "extend_duration": "lengthen the limit to the plan's length / 0.3 m/s (default true)",
+    "extend_duration": "limit: plan length / 0.3 m/s, twice that with replanning (default true)",
     "dt": "control period, s (default 0.01)",
     "disturbance_bound": "bound of each disturbance component, m/s, rad/s (default α = 0.03)",
     "sensor_noise": "closest-point noise bound, m (default 0)",

@@ -83,7 +83,9 @@ class QuadKind:
         speed = 0.75 * float(min(m.v_max)) if m.v_max is not None else 1.0
         return FollowerConfig(speed=speed, decel=0.5 * (min(m.u_max) - m.alpha_max))
 
-    def suggested_duration(self, run: QuadRunSpec, plan: PlanResult | None) -> QuadRunSpec:
+    def suggested_duration(
+        self, run: QuadRunSpec, plan: PlanResult | None, slack: float = 1.0
+    ) -> QuadRunSpec:
         return run
 
     def simulate(

@@ -75,8 +75,10 @@ class UnicycleKind:
     def follower(self, run: RunSpec) -> FollowerConfig:
         return FollowerConfig(speed=FOLLOW_SPEED)  # kinematic: stops within a tick
 
-    def suggested_duration(self, run: RunSpec, plan: PlanResult | None) -> RunSpec:
-        limit = max(run.sim.duration, suggested_duration(plan))
+    def suggested_duration(
+        self, run: RunSpec, plan: PlanResult | None, slack: float = 1.0
+    ) -> RunSpec:
+        limit = max(run.sim.duration, slack * suggested_duration(plan))
         return replace(run, sim=replace(run.sim, duration=limit))
 
     def simulate(self, spec: MapSpec, run: RunSpec, goal: GoalSource | None = None) -> SimResult:
