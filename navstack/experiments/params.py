@@ -75,11 +75,17 @@ def mapping(value: object, where: Where) -> Mapping[str, Any]:
 
 def number(value: object, where: Where, *, minimum: float | None = None) -> float:
     """``value`` as a finite float (``>= minimum`` if given), or fail."""
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+    if isinstance(value, bool) or not isinstance(value, int | float):
         where.fail(f"expected a finite number, got {_show(value)}")
-    if minimum is not None and value < minimum:
-        where.fail(f"expected a number >= {minimum:g}, got {value:g}")
-    return float(value)
+    try:
+        x = float(value)  # an int beyond the float range overflows here
+    except OverflowError:
+        where.fail(f"expected a finite number, got an integer of {len(str(value))} digits")
+    if not math.isfinite(x):
+        where.fail(f"expected a finite number, got {_show(value)}")
+    if minimum is not None and x < minimum:
+        where.fail(f"expected a number >= {minimum:g}, got {x:g}")
+    return x
 
 
 def whole(value: object, where: Where, *, minimum: int = 0, maximum: int | None = None) -> int:
