@@ -82,6 +82,27 @@ def _in_range(v: object) -> bool:
     return math.isfinite(x) and abs(x) <= MAX_MAGNITUDE
 
 
+def planning_box(
+    world: World, start: Sequence[float], goal: Sequence[float], inset: float
+) -> tuple[list[float], list[float]]:
+    """The box the planner samples in: the map's bounds moved in by ``inset`` (m, the planning
+    margin) on each side, less where the start or the goal lies closer to that side, so that
+    a plan keeps clear of the bounds (which end a run) as it keeps clear of obstacles.
+
+    Returns
+    -------
+    (list of float, list of float)
+        Low and high corners, m.
+    """
+    assert world.bounds_low is not None and world.bounds_high is not None
+    low, high = [], []
+    for i, (a, b) in enumerate(zip(world.bounds_low, world.bounds_high, strict=True)):
+        ends = (float(start[i]), float(goal[i]))
+        low.append(float(a) + max(0.0, min(inset, min(ends) - float(a))))
+        high.append(float(b) - max(0.0, min(inset, float(b) - max(ends))))
+    return low, high
+
+
 def _check_endpoint(world: World, p: Sequence[float], radius: float, what: str) -> None:
     if not all(math.isfinite(float(v)) for v in p):
         raise PlanningError(f"{what} {tuple(p)} is not a finite position")
@@ -173,9 +194,10 @@ def plan(
     ou.setLogLevel(ou.LOG_WARN)  # OMPL's default is debug chatter on stdout
     space = ob.RealVectorStateSpace(dim)
     bounds = ob.RealVectorBounds(dim)
+    low, high = planning_box(world, start, goal, cfg.margin)
     for i in range(dim):
-        bounds.setLow(i, float(world.bounds_low[i]))
-        bounds.setHigh(i, float(world.bounds_high[i]))
+        bounds.setLow(i, low[i])
+        bounds.setHigh(i, high[i])
     space.setBounds(bounds)
     ss = og.SimpleSetup(space)
     si = ss.getSpaceInformation()
