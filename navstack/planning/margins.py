@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from navstack.planning.config import PlannerConfig
-from navstack.planning.ompl_planner import PlanningError, ProgressCallback, plan
+from navstack.planning.ompl_planner import PlanningError, ProgressCallback, hugs_bounds, plan
 from navstack.planning.types import PlanResult, PlanStatus
 from navstack.world.fcl_world import World
 
@@ -76,6 +76,21 @@ def plan_with_margins(
             notes.append(f"margin {m:g} m: {err}")
             continue
         res = replace(res, margin=m, margin_notes=tuple(notes))
+        if res.status is PlanStatus.EXACT and hugs_bounds(world, res.path, start, goal, m):
+            # the bounds end a run: keep the margin from them too, when a plan does
+            inside = plan(
+                world,
+                start,
+                goal,
+                radius=radius,
+                config=replace(cfg, margin=m),
+                seed=seed,
+                progress=progress,
+                inset=m,
+            )
+            if inside.status is PlanStatus.EXACT:
+                note = f"margin {m:g} m from the bounds too (the first plan ran closer)"
+                res = replace(inside, margin=m, margin_notes=(*notes, note))
         if res.status is PlanStatus.EXACT:
             return res
         notes.append(f"margin {m:g} m: no exact path in {cfg.time_budget:g} s")

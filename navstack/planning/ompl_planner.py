@@ -85,9 +85,8 @@ def _in_range(v: object) -> bool:
 def planning_box(
     world: World, start: Sequence[float], goal: Sequence[float], inset: float
 ) -> tuple[list[float], list[float]]:
-    """The box the planner samples in: the map's bounds moved in by ``inset`` (m, the planning
-    margin) on each side, less where the start or the goal lies closer to that side, so that
-    a plan keeps clear of the bounds (which end a run) as it keeps clear of obstacles.
+    """The box the planner samples in: the map's bounds moved in by ``inset`` (m) on each side,
+    less where the start or the goal lies closer to that side.
 
     Returns
     -------
@@ -101,6 +100,22 @@ def planning_box(
         low.append(float(a) + max(0.0, min(inset, min(ends) - float(a))))
         high.append(float(b) - max(0.0, min(inset, float(b) - max(ends))))
     return low, high
+
+
+def hugs_bounds(
+    world: World,
+    path: NDArray[np.float64],
+    start: Sequence[float],
+    goal: Sequence[float],
+    inset: float,
+) -> bool:
+    """Whether a vertex of ``path`` lies outside :func:`planning_box` (closer than ``inset`` m
+    to a side of the bounds than the start and goal make it)."""
+    if path.shape[0] == 0 or inset <= 0:
+        return False
+    low, high = planning_box(world, start, goal, inset)
+    tol = 1e-9
+    return bool(np.any(path < np.asarray(low) - tol) or np.any(path > np.asarray(high) + tol))
 
 
 def _check_endpoint(world: World, p: Sequence[float], radius: float, what: str) -> None:
@@ -140,6 +155,7 @@ def plan(
     config: PlannerConfig | None = None,
     seed: int = 0,
     progress: ProgressCallback | None = None,
+    inset: float = 0.0,
 ) -> PlanResult:
     """Plan a path from ``start`` to ``goal`` through the obstacles of ``world``.
 
@@ -159,6 +175,9 @@ def plan(
         only with an ``iterations`` budget; with a time budget its iteration count varies).
     progress : callable, optional
         Called about every 0.25 s during the solve with (elapsed s, best length m or NaN).
+    inset : float
+        Sample in the bounds moved in by this much, m (:func:`planning_box`); 0 (default): the
+        bounds themselves.
 
     Returns
     -------
@@ -194,7 +213,7 @@ def plan(
     ou.setLogLevel(ou.LOG_WARN)  # OMPL's default is debug chatter on stdout
     space = ob.RealVectorStateSpace(dim)
     bounds = ob.RealVectorBounds(dim)
-    low, high = planning_box(world, start, goal, cfg.margin)
+    low, high = planning_box(world, start, goal, inset)
     for i in range(dim):
         bounds.setLow(i, low[i])
         bounds.setHigh(i, high[i])
