@@ -41,18 +41,17 @@ def test_specs_without_layers_keep_their_hashes() -> None:
     """The hashes in the committed reports (reports/*/report.md) of specs written before the
     layer axis existed. Quad specs change hash with the avoidance command's settings, which
     change their results: the multi-obstacle command, then p_n's own hold
-    (``QuadAvoidanceConfig.hold_pn``), with which their reports were re-run, then the slide
-    (``QuadAvoidanceConfig.slide``, issue 14), with which they have not been re-run yet: the
-    committed quad reports carry the earlier hashes (7c21c98b8fa13b84, ea33e86a05b26ccc).
+    (``QuadAvoidanceConfig.hold_pn``), with which their reports were re-run. The slide
+    (``QuadAvoidanceConfig.slide``, issue 14) is off by default and then stays out of the hash.
     Committed specs that pin ``follow: waypoints`` and ``replan: false`` keep their hashes."""
     # bug_trap_1000 was re-run with path following and replanning (its report has this hash)
     assert load_spec(MC / "bug_trap_1000.yaml").spec_hash == "8967987d9e7c46b9"
     assert load_spec(MC / "bug_trap_laws.yaml").spec_hash == "82f283b89e48018d"
-    assert load_spec(MC / "quad_field_1000.yaml").spec_hash == "865a3def87da49c7"
+    assert load_spec(MC / "quad_field_1000.yaml").spec_hash == "7c21c98b8fa13b84"
     # fields added later with a default (a map's motion, a run's faults) leave hashes alone
     assert load_spec(MC / "faults_unicycle.yaml").spec_hash == "6407aaa4978060b5"
     assert load_spec(MC / "compare_forest.yaml").spec_hash == "efe2b876fcccda89"
-    assert load_spec(MC / "compare_quad_field.yaml").spec_hash == "076ba144a76dd1c4"
+    assert load_spec(MC / "compare_quad_field.yaml").spec_hash == "ea33e86a05b26ccc"
     spec = load_spec(MC / "bug_trap_1000.yaml")
     assert {c.layer for c in spec.cells} == {"shared"}
     assert all("layer" not in c.params for c in spec.cells)

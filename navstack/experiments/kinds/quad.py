@@ -159,6 +159,10 @@ def _fingerprint(context: QuadContext) -> object:
         run.pop("layer")
     if not context.run.faults.as_dict():  # likewise specs from before the faults field
         run.pop("faults", None)
+    avoidance = run.get("avoidance")
+    if isinstance(avoidance, dict) and not avoidance.get("slide"):  # the slide off (default):
+        for key in ("slide", "slide_speed", "slide_gain", "slide_memory"):  # as before it
+            avoidance.pop(key, None)
     return {
         "map": map_fingerprint(context.map),
         "run": {k: (list(v) if isinstance(v, tuple) else v) for k, v in run.items()},
