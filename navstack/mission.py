@@ -144,8 +144,11 @@ def run_mission(
     MissionResult
         The plan (if any) and the run (``None`` when planning found no exact path).
     """
-    kind = robot if robot is not None and not isinstance(robot, str) else None
-    kind = kind or robot_for_map(spec.dim, robot if isinstance(robot, str) else None, spec.source)
+    kind = (
+        robot_for_map(spec.dim, robot, spec.source)
+        if robot is None or isinstance(robot, str)
+        else robot
+    )
     run = run if run is not None else kind.run_spec(spec, {})
     if not use_planner:
         return MissionResult(plan=None, sim=kind.simulate(spec, run), robot=kind.name)

@@ -24,6 +24,8 @@ from numpy.typing import NDArray
 from navstack.errors import ConfigError
 
 FollowMode = Literal["path", "waypoints"]
+FOLLOW_MODES: tuple[FollowMode, ...] = ("path", "waypoints")
+"""How a plan becomes goals: a target along the path, or the thesis's waypoints."""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -10,7 +10,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.sequencing.follower import FollowerConfig, FollowMode, PathFollower
+from navstack.sequencing.follower import (
+    FOLLOW_MODES,
+    FollowerConfig,
+    FollowMode,
+    PathFollower,
+)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -40,7 +45,7 @@ class SequencerConfig:
     leash: float = 1.0
 
     def __post_init__(self) -> None:
-        if self.follow not in ("path", "waypoints"):
+        if self.follow not in FOLLOW_MODES:
             raise ConfigError(
                 f"sequencer follow must be 'path' or 'waypoints', got {self.follow!r}"
             )

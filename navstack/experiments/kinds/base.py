@@ -44,6 +44,7 @@ from navstack.experiments import params as P
 from navstack.experiments.params import Where
 from navstack.experiments.seeding import TrialSeeds
 from navstack.planning.config import PlannerConfig
+from navstack.sequencing.follower import FOLLOW_MODES
 from navstack.world.fcl_world import World
 from navstack.world.motion import ConstantVelocity, Motion
 from navstack.world.spec import MapSpec
@@ -67,6 +68,14 @@ class TrialKind:
 
 
 _UNPLANNED_KEYS = ("placement", "count", "radius", "margin", "gap", "attempts", "speed", "heading")
+
+
+def check_following(params: Mapping[str, Any], where: Where) -> None:
+    """The ``follow`` and ``replan`` parameters of a planned mission (both robots' kinds)."""
+    P.flag(params["replan"], where.key("replan"))
+    if params["follow"] not in FOLLOW_MODES:
+        modes = " or ".join(FOLLOW_MODES)
+        where.key("follow").fail(f"expected {modes}, got {params['follow']!r}")
 
 
 def check_unplanned(

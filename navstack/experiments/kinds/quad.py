@@ -34,6 +34,7 @@ from navstack.experiments.fault_params import check_faults, realised_faults
 from navstack.experiments.kinds.base import (
     NO_PLANNER,
     TrialKind,
+    check_following,
     check_unplanned,
     map_fingerprint,
     moving_count,
@@ -91,9 +92,7 @@ def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
         where.key("disturbance").fail(
             f"expected uniform, constant or none, got {out['disturbance']!r}"
         )
-    P.flag(out["replan"], where.key("replan"))
-    if out["follow"] not in ("path", "waypoints"):
-        where.key("follow").fail(f"expected path or waypoints, got {out['follow']!r}")
+    check_following(out, where)
     for key in ("duration", "acceptance_radius"):
         if key in out:
             v = P.number(out[key], where.key(key))

@@ -16,6 +16,7 @@ from navstack.experiments.fault_params import check_faults, realised_faults
 from navstack.experiments.kinds.base import (
     NO_PLANNER,
     TrialKind,
+    check_following,
     check_unplanned,
     map_fingerprint,
     moving_count,
@@ -97,9 +98,7 @@ def _check_unicycle(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
     P.flag(out["use_planner"], where.key("use_planner"))
     P.flag(out["extend_duration"], where.key("extend_duration"))
     P.flag(out["guard"], where.key("guard"))
-    P.flag(out["replan"], where.key("replan"))
-    if out["follow"] not in ("path", "waypoints"):
-        where.key("follow").fail(f"expected path or waypoints, got {out['follow']!r}")
+    check_following(out, where)
     for key in ("duration", "dt", "sensor_range", "acceptance_radius"):
         v = P.number(out[key], where.key(key))
         if v <= 0:

@@ -271,7 +271,8 @@ class QuadLoop:
         self._mem = controller.initial_memory()
         self._anchor = config.sense == "flown" or plant.name == "translational"
         self._point: _Point | None = None
-        self._moving_goal: bool | None = None
+        self._mover: MovingGoal | None = None
+        self._looked = False  # whether the goal source was checked for a moving goal
         self._rec = {
             "t": np.zeros(n),
             "position": np.zeros((n, 3)),
@@ -298,8 +299,8 @@ class QuadLoop:
     def _reference(self, source: GoalSource, goal: tuple[float, ...]) -> ReferenceSource:
         if isinstance(source, TargetGoal):
             return source.reference
-        if self._moving_goal and isinstance(source, MovingGoal):  # ṗ_g of (5.4): its velocity
-            vel = np.array(source.goal_velocity(), dtype=np.float64)
+        if self._mover is not None:  # a target along the path: its velocity is ṗ_g of (5.4)
+            vel = np.array(self._mover.goal_velocity(), dtype=np.float64)
             return _Moving(np.array(goal, dtype=np.float64), vel)
         if self._point is None or self._point.goal != goal:
             self._point = _Point(goal)
@@ -309,8 +310,9 @@ class QuadLoop:
         self, k: int, t: float, state: Any, goal: tuple[float, ...], source: GoalSource
     ) -> Tick:
         p_b, v_b = self.plant.measure(state)
-        if self._moving_goal is None:  # checked once: a runtime protocol costs microseconds
-            self._moving_goal = isinstance(source, MovingGoal)
+        if not self._looked:  # checked once: a runtime protocol costs microseconds
+            self._mover = source if isinstance(source, MovingGoal) else None
+            self._looked = True
         reference = self._reference(source, goal)
         desired_here = self._m_state.position  # where the translational model says the body is
         if self._anchor:
