@@ -48,13 +48,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.robots.quad.rigid import (
-    QuadParams,
-    RigidState,
-    allocate_rotor_speeds,
-    cross,
-    so3_log,
-)
+from navstack.robots.quad import flight
+from navstack.robots.quad.rigid import QuadParams, RigidState, pack_params, pack_state
 
 Vec = NDArray[np.float64]
 
@@ -163,9 +158,10 @@ class InnerLoopOutput(NamedTuple):
     acceleration_command: Vec
 
 
-def _cap_norm(v: Vec, limit: float) -> Vec:
-    n = float(np.linalg.norm(v))
-    return v * (limit / n) if n > limit else v
+def pack_gains(config: InnerLoopConfig) -> Vec:
+    """The gains as the compiled core takes them (:data:`navstack.robots.quad.flight.GAIN_FIELDS`
+    order), shape (12,)."""
+    return np.array([getattr(config, name) for name in flight.GAIN_FIELDS], dtype=np.float64)
 
 
 def clip_thrust_vector(params: QuadParams, config: InnerLoopConfig, force: Vec) -> Vec:
@@ -175,11 +171,9 @@ def clip_thrust_vector(params: QuadParams, config: InnerLoopConfig, force: Vec) 
     horizontal part is then scaled down to fit both ``tan(max_tilt) f_z`` and
     ``sqrt(max_thrust² - f_z²)``.
     """
-    f_max = params.max_thrust
-    fz = min(max(float(force[2]), config.min_thrust_fraction * params.weight), f_max)
-    h_lim = min(math.tan(config.max_tilt) * fz, math.sqrt(max(f_max * f_max - fz * fz, 0.0)))
-    fh = _cap_norm(np.asarray(force[:2], dtype=float), h_lim)
-    return np.array([fh[0], fh[1], fz])
+    return flight.clip_thrust_vector(
+        pack_params(params), pack_gains(config), np.asarray(force, dtype=float)
+    )
 
 
 def attitude_from_thrust(direction: Vec, yaw: float) -> Vec:
@@ -196,12 +190,7 @@ def attitude_from_thrust(direction: Vec, yaw: float) -> Vec:
     -------
     ndarray, shape (3, 3)
     """
-    b3 = direction / float(np.linalg.norm(direction))
-    b1c = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-    b2 = cross(b3, b1c)
-    b2 = b2 / float(np.linalg.norm(b2))
-    b1 = cross(b2, b3)
-    return np.column_stack([b1, b2, b3])
+    return flight.attitude_from_thrust(np.asarray(direction, dtype=float), float(yaw))
 
 
 def inner_loop(
@@ -236,40 +225,25 @@ def inner_loop(
     -------
     InnerLoopOutput
     """
-    e_p = position_ref - state.position
-    v_sp = velocity_ref + _cap_norm(config.position_gain * e_p, config.max_velocity_correction)
-    e_v = v_sp - state.velocity
-    acc = acceleration_ref + config.velocity_gain * e_v + integral
-    g = np.array([0.0, 0.0, params.gravity])
-    force = params.mass * (acc + g)
-    f = clip_thrust_vector(params, config, force)
-    limited = bool(np.any(np.abs(f - force) > 1e-12))
-
-    new_integral = integral
-    if not limited and config.velocity_integral_gain > 0.0:
-        new_integral = np.clip(
-            integral + config.velocity_integral_gain * dt * e_v,
-            -config.integral_limit,
-            config.integral_limit,
-        )
-
-    r, w = state.rotation, state.angular_velocity
-    r_d = attitude_from_thrust(f, yaw_ref)
-    thrust = max(float(f @ r[:, 2]), 0.0)
-    e_r = so3_log(r_d.T @ r)
-    k_att = np.array([config.attitude_gain, config.attitude_gain, config.yaw_gain])
-    k_rate = np.array([config.rate_gain, config.rate_gain, config.yaw_rate_gain])
-    w_sp = np.clip(-k_att * e_r, -config.max_rate, config.max_rate)
-    inertia = np.asarray(params.inertia, dtype=float)
-    moment = inertia * (k_rate * (w_sp - w)) + cross(w, inertia * w)
-    alloc = allocate_rotor_speeds(params, thrust, moment)
+    out = flight.inner_loop(
+        pack_params(params),
+        pack_gains(config),
+        pack_state(state),
+        np.asarray(position_ref, dtype=float),
+        np.asarray(velocity_ref, dtype=float),
+        np.asarray(acceleration_ref, dtype=float),
+        float(yaw_ref),
+        np.asarray(integral, dtype=float),
+        float(dt),
+    )
+    speeds, requested, saturated, new_integral, thrust, moment, r_d, acc = out
     return InnerLoopOutput(
-        rotor_speeds=alloc.rotor_speeds,
-        requested_rotor_speeds=alloc.requested,
-        saturated=limited or alloc.saturated,
-        integral=np.asarray(new_integral, dtype=np.float64),
-        thrust=thrust,
+        rotor_speeds=speeds,
+        requested_rotor_speeds=requested,
+        saturated=bool(saturated),
+        integral=new_integral,
+        thrust=float(thrust),
         moment=moment,
         desired_rotation=r_d,
-        acceleration_command=f / params.mass - g,
+        acceleration_command=acc,
     )

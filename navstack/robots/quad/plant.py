@@ -24,14 +24,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.robots.quad.inner import InnerLoopConfig, inner_loop
+from navstack.robots.quad import flight
+from navstack.robots.quad.inner import InnerLoopConfig, pack_gains
 from navstack.robots.quad.rigid import (
     QuadParams,
     RigidState,
     euler_to_rotation,
-    rigid_step,
-    rigid_step_lagged,
+    pack_params,
+    pack_state,
     rotation_to_euler,
+    unpack_state,
 )
 
 Vec = NDArray[np.float64]
@@ -239,40 +241,28 @@ class RigidBodyPlant:
         if not (math.isfinite(dt) and dt > 0):
             raise ConfigError(f"dt must be a positive finite number, got {dt}")
         n = self.n_substeps(dt)
-        h = dt / n
-        p_d = np.asarray(desired.position, dtype=float)
-        v_d = np.asarray(desired.velocity, dtype=float)
-        a_d = np.asarray(desired.acceleration, dtype=float)
-        force = None if force_disturbance is None else np.asarray(force_disturbance, dtype=float)
-        rigid = state.rigid
-        integral = np.asarray(state.integral, dtype=float)
-        rotors = state.rotor_speeds
-        requested = state.requested_rotor_speeds
-        n_sat = 0
         lagged = self.params.rotor_time_constant > 0.0
         motors = state.motor_speeds if state.motor_speeds is not None else state.rotor_speeds
-        ramp = 1.0 if self.propagate_reference else 0.0
-        for i in range(n):
-            tau = i * h * ramp
-            out = inner_loop(
-                self.controller_params,
-                self.inner,
-                rigid,
-                p_d + tau * v_d + (0.5 * tau * tau) * a_d,
-                v_d + tau * a_d,
-                a_d,
-                float(desired.yaw),
-                integral,
-                h,
-            )
-            integral = out.integral
-            rotors = out.rotor_speeds
-            requested = out.requested_rotor_speeds
-            n_sat += int(out.saturated)
-            if lagged:
-                rigid, motors = rigid_step_lagged(self.params, rigid, motors, rotors, h, force)
-            else:
-                rigid = rigid_step(self.params, rigid, rotors, h, force)
+        force = (
+            np.zeros(3) if force_disturbance is None else np.asarray(force_disturbance, dtype=float)
+        )
+        y, integral, rotors, requested, motors, n_sat = flight.fly(
+            pack_params(self.params),
+            pack_params(self.controller_params),
+            pack_gains(self.inner),
+            pack_state(state.rigid),
+            np.asarray(state.integral, dtype=float),
+            np.asarray(motors, dtype=float),
+            np.asarray(desired.position, dtype=float),
+            np.asarray(desired.velocity, dtype=float),
+            np.asarray(desired.acceleration, dtype=float),
+            float(desired.yaw),
+            n,
+            dt / n,
+            1.0 if self.propagate_reference else 0.0,
+            force,
+        )
+        rigid = unpack_state(y)
         return PlantState(
             position=rigid.position.copy(),
             velocity=rigid.velocity.copy(),
@@ -283,5 +273,5 @@ class RigidBodyPlant:
             requested_rotor_speeds=requested,
             saturated=n_sat > 0,
             saturated_fraction=n_sat / n,
-            motor_speeds=np.asarray(motors, dtype=float).copy() if lagged else None,
+            motor_speeds=motors if lagged else None,
         )

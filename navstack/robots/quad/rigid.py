@@ -68,6 +68,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.robots.quad import flight
 
 Vec = NDArray[np.float64]
 
@@ -235,59 +236,20 @@ def rotation_to_euler(rotation: Vec) -> tuple[float, float, float]:
     return roll, pitch, yaw
 
 
-def hat(w: Vec) -> Vec:
-    """Skew matrix ``[w]×`` with ``hat(w) @ v == cross(w, v)``, shape (3, 3)."""
-    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-
-
-def cross(a: Vec, b: Vec) -> Vec:
-    """``a × b`` for shape (3,) vectors (``numpy.cross`` without its axis handling)."""
-    return np.array(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    )
-
-
-def vee(m: Vec) -> Vec:
-    """Inverse of :func:`hat` for a skew matrix, shape (3,)."""
-    return np.array([m[2, 1], m[0, 2], m[1, 0]])
+hat = flight.hat
+cross = flight.cross
+vee = flight.vee
+so3_log = flight.so3_log
+orthonormalize = flight.orthonormalize
 
 
 def so3_exp(w: Vec) -> Vec:
     """Rotation ``exp([w]×)`` by angle ``|w|`` about ``w`` (Rodrigues), shape (3, 3)."""
     a = float(np.linalg.norm(w))
-    k = hat(w)
+    k = hat(np.asarray(w, dtype=float))
     if a < 1e-8:
         return np.eye(3) + k + 0.5 * (k @ k)
     return np.eye(3) + (math.sin(a) / a) * k + ((1.0 - math.cos(a)) / (a * a)) * (k @ k)
-
-
-def so3_log(rotation: Vec) -> Vec:
-    """Rotation vector ``w`` (angle ``|w|`` in [0, π], rad) with ``so3_exp(w) == rotation``.
-
-    At an angle of exactly π the axis sign is ambiguous; one of the two is returned.
-    """
-    r = rotation
-    c = max(-1.0, min(1.0, 0.5 * (float(np.trace(r)) - 1.0)))
-    skew = vee(r - r.T)  # = 2 sin(a) axis
-    a = math.atan2(0.5 * float(np.linalg.norm(skew)), c)  # well conditioned near 0 and π
-    if a < 1e-6:
-        return 0.5 * skew
-    if a < math.pi - 1e-4:
-        return (a / (2.0 * math.sin(a))) * skew
-    # near π: axis from the symmetric part, R + R^T = 2 I cos a + 2 (1 - cos a) n n^T
-    b = (r + r.T - 2.0 * c * np.eye(3)) / (2.0 * (1.0 - c))
-    i = int(np.argmax(np.diag(b)))
-    n = b[:, i] / math.sqrt(max(float(b[i, i]), 1e-300))
-    if float(n @ skew) < 0.0:
-        n = -n
-    return a * n / float(np.linalg.norm(n))
-
-
-def orthonormalize(rotation: Vec) -> Vec:
-    """Nearest rotation to a nearly orthonormal ``rotation`` (one Newton step of the polar
-    decomposition, ``R (3 I - R^T R) / 2``; error ε becomes O(ε²))."""
-    r = rotation
-    return np.asarray(1.5 * r - 0.5 * (r @ (r.T @ r)), dtype=np.float64)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -314,35 +276,17 @@ def mixing_matrix(params: QuadParams) -> Vec:
         Rows: thrust (N), roll, pitch and yaw moments (N m); columns: rotors 1..4 (per unit
         of squared normalised speed).
     """
-    kf, km, ell = params.k_force, params.k_moment, params.arm_length
-    return np.array(
-        [
-            [kf, kf, kf, kf],
-            [-kf * ell, 0.0, kf * ell, 0.0],
-            [0.0, -kf * ell, 0.0, kf * ell],
-            [km, -km, km, -km],
-        ]
-    )
+    return flight.mixing_matrix(pack_params(params))
 
 
 def inverse_mixing_matrix(params: QuadParams) -> Vec:
     """``A⁻¹`` in closed form: ``Ω² = A⁻¹ @ [T, M_x, M_y, M_z]``, shape (4, 4)."""
-    kf, km, ell = params.k_force, params.k_moment, params.arm_length
-    a, b, c = 1.0 / (4.0 * kf), 1.0 / (2.0 * kf * ell), 1.0 / (4.0 * km)
-    return np.array(
-        [
-            [a, -b, 0.0, c],
-            [a, 0.0, -b, -c],
-            [a, b, 0.0, c],
-            [a, 0.0, b, -c],
-        ]
-    )
+    return flight.inverse_mixing_matrix(pack_params(params))
 
 
 def clip_rotor_speeds(params: QuadParams, rotor_speeds: Vec) -> Vec:
     """Rotor speeds limited to ``[rotor_speed_min, rotor_speed_max]``, shape (4,)."""
-    w = np.asarray(rotor_speeds, dtype=float)
-    return np.asarray(np.clip(w, params.rotor_speed_min, params.rotor_speed_max), dtype=np.float64)
+    return flight.clip_rotor_speeds(pack_params(params), np.asarray(rotor_speeds, dtype=float))
 
 
 def forces_and_moments(params: QuadParams, rotor_speeds: Vec) -> tuple[float, Vec]:
@@ -361,9 +305,8 @@ def forces_and_moments(params: QuadParams, rotor_speeds: Vec) -> tuple[float, Ve
     moment : ndarray, shape (3,)
         Body-frame moment (M_x, M_y, M_z), N m.
     """
-    w = np.asarray(rotor_speeds, dtype=float)
-    wrench = mixing_matrix(params) @ (w * w)
-    return float(wrench[0]), np.asarray(wrench[1:], dtype=np.float64)
+    w = flight.wrench(pack_params(params), np.asarray(rotor_speeds, dtype=float))
+    return float(w[0]), w[1:].copy()
 
 
 class Allocation(NamedTuple):
@@ -405,29 +348,10 @@ def allocate_rotor_speeds(params: QuadParams, thrust: float, moment: Vec) -> All
     -------
     Allocation
     """
-    lo, hi = params.rotor_speed_min**2, params.rotor_speed_max**2
-    inv = inverse_mixing_matrix(params)
-    m = np.asarray(moment, dtype=float)
-    exact = inv @ np.array([thrust, m[0], m[1], m[2]])
-    requested = np.sqrt(np.maximum(exact, 0.0))
-    if bool(np.all(exact >= lo)) and bool(np.all(exact <= hi)):
-        return Allocation(requested, requested, False)
-    collective = thrust / (4.0 * params.k_force)
-    d_rp = inv[:, 1:3] @ m[:2]
-    span = float(d_rp.max() - d_rp.min())
-    if span > hi - lo:
-        d_rp = d_rp * ((hi - lo) / span)
-    c = min(max(collective, lo - float(d_rp.min())), hi - float(d_rp.max()))
-    base = c + d_rp
-    d_y = inv[:, 3] * m[2]
-    scale = 1.0
-    for b, d in zip(base, d_y, strict=True):
-        if d > 0.0:
-            scale = min(scale, max(hi - b, 0.0) / d)
-        elif d < 0.0:
-            scale = min(scale, max(b - lo, 0.0) / -d)
-    w2 = np.clip(base + scale * d_y, lo, hi)
-    return Allocation(np.sqrt(w2), requested, True)
+    speeds, requested, saturated = flight.allocate(
+        pack_params(params), float(thrust), np.asarray(moment, dtype=float)
+    )
+    return Allocation(speeds, requested, bool(saturated))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -479,26 +403,44 @@ def rigid_derivative(
     RigidState
         The derivatives, packed in the same fields (units per second).
     """
-    r, w = state.rotation, state.angular_velocity
+    y = pack_state(state)
+    lin_acc = np.asarray(force, dtype=float) / params.mass - np.array([0.0, 0.0, params.gravity])
     inertia = np.asarray(params.inertia, dtype=float)
-    acc = (thrust / params.mass) * r[:, 2] + force / params.mass
-    acc = acc - np.array([0.0, 0.0, params.gravity])
-    w_dot = (moment - cross(w, inertia * w)) / inertia
-    return RigidState(state.velocity, acc, r @ hat(w), w_dot)
+    d = flight.derivative(
+        y, thrust / params.mass, lin_acc, np.asarray(moment, dtype=float), inertia
+    )
+    return RigidState(d[0:3], d[3:6], d[6:15].reshape(3, 3), d[15:18])
 
 
-def _flat_derivative(
-    y: Vec, thrust_per_mass: float, lin_acc: Vec, moment: Vec, inertia: Vec
-) -> Vec:
-    """:func:`rigid_derivative` on the packed state ``[p, v, R (row-major), ω]`` (18,)."""
-    r = y[6:15].reshape(3, 3)
-    w = y[15:18]
-    out = np.empty(18)
-    out[0:3] = y[3:6]
-    out[3:6] = thrust_per_mass * r[:, 2] + lin_acc
-    out[6:15] = (r @ hat(w)).ravel()
-    out[15:18] = (moment - cross(w, inertia * w)) / inertia
-    return out
+def pack_params(params: QuadParams) -> Vec:
+    """The parameters as the compiled core takes them (:mod:`navstack.robots.quad.flight`),
+    shape (11,)."""
+    return np.array(
+        [
+            params.mass,
+            *params.inertia,
+            params.k_force,
+            params.k_moment,
+            params.arm_length,
+            params.rotor_speed_min,
+            params.rotor_speed_max,
+            params.gravity,
+            params.rotor_time_constant,
+        ],
+        dtype=np.float64,
+    )
+
+
+def pack_state(state: RigidState) -> Vec:
+    """``[p, v, R (row-major), ω]``, shape (18,)."""
+    return np.concatenate(
+        [state.position, state.velocity, np.ravel(state.rotation), state.angular_velocity]
+    ).astype(np.float64)
+
+
+def unpack_state(y: Vec) -> RigidState:
+    """Inverse of :func:`pack_state`."""
+    return RigidState(y[0:3].copy(), y[3:6].copy(), y[6:15].reshape(3, 3).copy(), y[15:18].copy())
 
 
 def rigid_step(
@@ -528,34 +470,10 @@ def rigid_step(
     -------
     RigidState
     """
-    w = clip_rotor_speeds(params, rotor_speeds)
-    return _rk4(params, state, (w, w, w), dt, force)
-
-
-def _rk4(
-    params: QuadParams,
-    state: RigidState,
-    speeds: tuple[Vec, Vec, Vec],
-    dt: float,
-    force: Vec | None,
-) -> RigidState:
-    """Classical RK4 with the rotor speeds at the start, middle and end of the step."""
-    mix = mixing_matrix(params)
-    wrench = [mix @ (w * w) for w in speeds]
-    tpm = [float(x[0]) / params.mass for x in wrench]
-    lin_acc = np.array([0.0, 0.0, -params.gravity])
-    if force is not None:
-        lin_acc = lin_acc + np.asarray(force, dtype=float) / params.mass
-    inertia = np.asarray(params.inertia, dtype=float)
-    y = np.concatenate(
-        [state.position, state.velocity, state.rotation.ravel(), state.angular_velocity]
-    )
-    k1 = _flat_derivative(y, tpm[0], lin_acc, wrench[0][1:], inertia)
-    k2 = _flat_derivative(y + (0.5 * dt) * k1, tpm[1], lin_acc, wrench[1][1:], inertia)
-    k3 = _flat_derivative(y + (0.5 * dt) * k2, tpm[1], lin_acc, wrench[1][1:], inertia)
-    k4 = _flat_derivative(y + dt * k3, tpm[2], lin_acc, wrench[2][1:], inertia)
-    y1 = y + (dt / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-    return RigidState(y1[0:3], y1[3:6], orthonormalize(y1[6:15].reshape(3, 3)), y1[15:18])
+    p = pack_params(params)
+    w = flight.clip_rotor_speeds(p, np.asarray(rotor_speeds, dtype=float))
+    f = np.zeros(3) if force is None else np.asarray(force, dtype=float)
+    return unpack_state(flight.rk4(p, pack_state(state), w, w, w, float(dt), f))
 
 
 def rotor_response(params: QuadParams, speeds: Vec, command: Vec, t: float) -> Vec:
@@ -564,11 +482,12 @@ def rotor_response(params: QuadParams, speeds: Vec, command: Vec, t: float) -> V
     The command is clipped to the limits first; with ``rotor_time_constant == 0`` the answer
     is the clipped command. Shape (4,).
     """
-    c = clip_rotor_speeds(params, command)
-    tau = params.rotor_time_constant
-    if tau == 0.0:
-        return c
-    return np.asarray(c + (np.asarray(speeds, dtype=float) - c) * math.exp(-t / tau))
+    return flight.rotor_response(
+        pack_params(params),
+        np.asarray(speeds, dtype=float),
+        np.asarray(command, dtype=float),
+        float(t),
+    )
 
 
 def rigid_step_lagged(
@@ -605,7 +524,11 @@ def rigid_step_lagged(
     speeds : ndarray, shape (4,)
         Actual rotor speeds after ``dt``.
     """
-    mid = rotor_response(params, speeds, command, 0.5 * dt)
-    end = rotor_response(params, speeds, command, dt)
-    start = clip_rotor_speeds(params, command) if params.rotor_time_constant == 0.0 else speeds
-    return _rk4(params, state, (np.asarray(start, dtype=float), mid, end), dt, force), end
+    p = pack_params(params)
+    speeds = np.asarray(speeds, dtype=float)
+    command = np.asarray(command, dtype=float)
+    mid = flight.rotor_response(p, speeds, command, 0.5 * dt)
+    end = flight.rotor_response(p, speeds, command, dt)
+    start = flight.clip_rotor_speeds(p, command) if params.rotor_time_constant == 0.0 else speeds
+    f = np.zeros(3) if force is None else np.asarray(force, dtype=float)
+    return unpack_state(flight.rk4(p, pack_state(state), start, mid, end, float(dt), f)), end
