@@ -26,8 +26,10 @@ import math
 import sys
 from collections.abc import Sequence
 from dataclasses import replace
+from importlib import metadata
 from pathlib import Path
 
+from navstack.argparsing import SuggestingParser
 from navstack.errors import ConfigError, NavstackError, UnknownNameError
 from navstack.experiments import command as mc_command
 from navstack.mission import MissionResult, plan_map, run_mission
@@ -54,6 +56,7 @@ from navstack.sim.status import ExitStatus
 from navstack.teleop import command as teleop_command
 from navstack.text import MAX_ERROR_LENGTH, printable
 from navstack.world.mapfile import load_map
+from navstack.world.overrides import with_overrides
 from navstack.world.spec import MapSpec
 
 EXIT_BAD_INPUT = 2
@@ -148,14 +151,52 @@ def _nonnegative(text: str) -> float:
     return _number(text, strict=False)
 
 
+def _version() -> str:
+    """The installed package's version (the source tree's when not installed)."""
+    try:
+        return metadata.version("navstack")
+    except metadata.PackageNotFoundError:
+        return "unknown (not installed)"
+
+
+def _add_overrides(parser: argparse.ArgumentParser) -> None:
+    """``--start``, ``--goal`` and ``--radius``, replacing the map's."""
+    parser.add_argument(
+        "--start",
+        metavar="X,Y[,H|Z]",
+        help="start instead of the map's: x,y or x,y,heading_deg on a 2-D map, x,y,z on a "
+        "3-D map, m (checked like the map's: inside the bounds, r clear of every obstacle)",
+    )
+    parser.add_argument(
+        "--goal", metavar="X,Y[,Z]", help="goal instead of the map's: x,y (2-D) or x,y,z, m"
+    )
+    parser.add_argument(
+        "--radius", type=_positive, metavar="R", help="avoidance radius r instead of the map's, m"
+    )
+
+
+def _load(args: argparse.Namespace) -> MapSpec:
+    """The map of ``args.map`` with any ``--start``/``--goal``/``--radius`` applied."""
+    spec = load_map(args.map)
+    return with_overrides(
+        spec,
+        start=getattr(args, "start", None),
+        goal=getattr(args, "goal", None),
+        radius=getattr(args, "radius", None),
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``navstack`` command."""
-    parser = argparse.ArgumentParser(
+    parser = SuggestingParser(
         prog="navstack",
         description=(
             "Navigation with a switching shared controller (Westbrook 2020): the robot "
             "tracks its goal while safe and avoids obstacles, sensed at run time, when not."
         ),
+    )
+    parser.add_argument(
+        "--version", action="version", version=f"navstack {_version()}", help="print the version"
     )
     sub = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
 
@@ -170,6 +211,7 @@ def build_parser() -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     run.add_argument("map", type=Path, help="map file (YAML), e.g. maps/obstacle_field.yaml")
+    _add_overrides(run)
     run.add_argument(
         "--law",
         type=_laws,
@@ -326,6 +368,7 @@ def build_parser() -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     plan.add_argument("map", type=Path, nargs="?", help="map file (YAML)")
+    _add_overrides(plan)
     plan.add_argument(
         "--planner", default="rrt", metavar="NAME", help="planner preset (default: rrt)"
     )
@@ -352,6 +395,7 @@ def build_parser() -> argparse.ArgumentParser:
         "the problem (exit code 2).",
     )
     check.add_argument("map", type=Path, help="map file (YAML)")
+    _add_overrides(check)
     return parser
 
 
@@ -435,7 +479,7 @@ def _preset(args: argparse.Namespace) -> PlannerConfig:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    spec = load_map(args.map)
+    spec = _load(args)
     kind = robot_for_map(spec.dim, args.robot, spec.source)
     if args.layer not in kind.layer_names():
         known = kind.layer_names()
@@ -530,7 +574,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         return 0
     if args.map is None:
         raise ConfigError("plan: give a map file (or --list-planners)")
-    spec = load_map(args.map)
+    spec = _load(args)
     config = _preset(args)
     print(f"navstack plan: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m")
     progress = _progress_printer(config.time_budget)
@@ -547,7 +591,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    spec = load_map(args.map)
+    spec = _load(args)
     print(_describe_map(spec))
     print("ok")
     return 0

@@ -205,3 +205,42 @@ def test_run_names_the_assumptions_it_falls_outside_and_strict_refuses(
     main(["run", str(bad), "--no-plan", "--duration", "1"])
     out = capsys.readouterr().out.splitlines()
     assert out[1].startswith("  outside the assumptions: sensor range")
+
+
+def test_version_prints_the_installed_version(capsys: pytest.CaptureFixture[str]) -> None:
+    from importlib import metadata
+
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out.strip() == f"navstack {metadata.version('navstack')}"
+
+
+@pytest.mark.parametrize(
+    ("argv", "hint"),
+    [
+        (["run", "maps/fig3_1.yaml", "--planer", "rrt"], "--planer: did you mean --planner?"),
+        (["plan", "maps/fig3_1.yaml", "--seeed", "3"], "--seeed: did you mean --seed?"),
+        (["run", "maps/fig3_1.yaml", "--no-plann"], "--no-plann: did you mean --no-plan?"),
+        (["check", "maps/fig3_1.yaml", "--goall=1,2"], "--goall: did you mean --goal?"),
+    ],
+)
+def test_a_mistyped_flag_gets_the_verbs_closest_option(
+    argv: list[str], hint: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    with pytest.raises(SystemExit) as stop:
+        main(argv)
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert hint in err
+    assert f"navstack {argv[0]}: error: unrecognized arguments" in err
+
+
+def test_an_unknown_flag_with_nothing_close_gets_no_hint(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    with pytest.raises(SystemExit):
+        main(["run", "maps/fig3_1.yaml", "--zzzzzz"])
+    err = capsys.readouterr().err
+    assert "unrecognized arguments: --zzzzzz" in err
+    assert "did you mean" not in err
