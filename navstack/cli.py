@@ -55,8 +55,7 @@ from navstack.sim.loop import RunResult
 from navstack.sim.status import ExitStatus
 from navstack.teleop import command as teleop_command
 from navstack.text import MAX_ERROR_LENGTH, printable
-from navstack.world.mapfile import load_map
-from navstack.world.overrides import with_overrides
+from navstack.world.overrides import load_with_overrides
 from navstack.world.spec import MapSpec
 
 EXIT_BAD_INPUT = 2
@@ -176,10 +175,9 @@ def _add_overrides(parser: argparse.ArgumentParser) -> None:
 
 
 def _load(args: argparse.Namespace) -> MapSpec:
-    """The map of ``args.map`` with any ``--start``/``--goal``/``--radius`` applied."""
-    spec = load_map(args.map)
-    return with_overrides(
-        spec,
+    """The map (or occupancy grid) of ``args.map`` with ``--start``/``--goal``/``--radius``."""
+    return load_with_overrides(
+        args.map,
         start=getattr(args, "start", None),
         goal=getattr(args, "goal", None),
         radius=getattr(args, "radius", None),
@@ -210,7 +208,12 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=_RUN_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    run.add_argument("map", type=Path, help="map file (YAML), e.g. maps/obstacle_field.yaml")
+    run.add_argument(
+        "map",
+        type=Path,
+        help="map file (YAML), e.g. maps/obstacle_field.yaml, or a ROS map_server occupancy "
+        "grid YAML (give --start and --goal)",
+    )
     _add_overrides(run)
     run.add_argument(
         "--law",

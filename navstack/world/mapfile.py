@@ -45,6 +45,7 @@ from shapely.validation import explain_validity
 from navstack.errors import MapError
 from navstack.registry import unknown_name_message
 from navstack.text import printable
+from navstack.world.grid import OccupancyGrid, grid_boxes, grid_from_document, is_grid_document
 from navstack.world.motion import (
     MAX_SPEED,
     MAX_WAYPOINTS,
@@ -83,7 +84,7 @@ _CLEARANCE_TOL = 1e-9
 """Slack on the clearance test, m, so that a clearance of exactly ``robot_radius`` passes."""
 
 _TOP_REQUIRED = ("dimension", "bounds", "robot_radius", "start", "goal")
-_TOP_OPTIONAL = ("name", "obstacles", "unplanned")
+_TOP_OPTIONAL = ("name", "obstacles", "unplanned", "grid")
 _OBSTACLE_COMMON = ("id", "type")
 _MOTION_KEYS = ("velocity", "waypoints")
 
@@ -476,6 +477,32 @@ def _default_name(source: str) -> str:
     return Path(source).stem or "unnamed"
 
 
+def _parse_grid_key(value: object, where: _Where, count: int) -> list[Obstacle]:
+    """The ``grid`` key of a navstack map: ``file.yaml`` or ``{file: ..., unknown: occupied}``
+    (a ``map_server`` YAML, relative to the map file); its obstacle cells as static boxes."""
+    if isinstance(value, str):
+        value = {"file": value}
+    spec = _mapping(value, where, "a map_server YAML file name, or {file: ..., unknown: ...}")
+    _check_keys(spec, ("file",), ("unknown",), where)
+    name = _nonempty_str(spec["file"], where.key("file"))
+    unknown = spec.get("unknown", "occupied")
+    if unknown not in ("occupied", "free"):
+        where.key("unknown").fail(f"expected occupied or free, got {_describe(unknown)}")
+    path = Path(name)
+    if not path.is_absolute():
+        path = Path(os.path.dirname(where.source) or ".") / path
+    data, source = read_map_document(path)
+    if not is_grid_document(data):
+        where.key("file").fail(f"{name}: not a map_server YAML (it needs image and resolution)")
+    grid = grid_from_document(data, source, unknown_occupied=unknown == "occupied")
+    boxes = _grid_obstacles(grid, where)
+    if count + len(boxes) > MAX_OBSTACLES:
+        where.fail(
+            f"{count} obstacles and {len(boxes)} grid boxes: at most {MAX_OBSTACLES} per map"
+        )
+    return boxes
+
+
 def parse_map(data: object, source: str = "<memory>") -> MapSpec:
     """Build and validate a map from already-parsed YAML data.
 
@@ -523,6 +550,10 @@ def parse_map(data: object, source: str = "<memory>") -> MapSpec:
             f"{count} obstacles (static and unplanned): at most {MAX_OBSTACLES} per map"
         )
     static, _ = _parse_obstacles(top.get("obstacles"), root.key("obstacles"), "obstacle")
+    if "grid" in top:
+        if dim != 2:
+            root.key("grid").fail(f"an occupancy grid is 2-D; this map is {dim}-D")
+        static = static + tuple(_parse_grid_key(top["grid"], root.key("grid"), count))
     unplanned, motion = _parse_obstacles(
         top.get("unplanned"), root.key("unplanned"), "unplanned", may_move=True
     )
@@ -599,6 +630,38 @@ def _parse_yaml(text: str, source: str) -> object:
         _Where(source).fail(_yaml_error_message(exc, text))
 
 
+def read_map_document(path: str | os.PathLike[str]) -> tuple[object, str]:
+    """Read and parse a YAML map file (a navstack map or a ``map_server`` grid).
+
+    Returns
+    -------
+    data : object
+        The parsed document (not None).
+    source : str
+        ``path`` as a string.
+
+    Raises
+    ------
+    MapError
+        Missing, unreadable, too large, empty, or not YAML.
+    """
+    source = os.fspath(path)
+    try:
+        size = os.stat(source).st_size
+    except OSError:
+        size = 0  # _read_text reports the problem
+    if size > MAX_MAP_BYTES and Path(source).is_file():
+        _Where(source).fail(
+            f"the file is {size / 2**20:.1f} MiB: at most {MAX_MAP_BYTES // 2**20} MiB per map "
+            f"(and {MAX_OBSTACLES} obstacles)"
+        )
+    text = _read_text(source)
+    data = _parse_yaml(text, source)
+    if data is None:
+        _Where(source).fail("the file is empty (no YAML document)")
+    return data, source
+
+
 def load_map(path: str | os.PathLike[str]) -> MapSpec:
     """Read, parse and validate a YAML map file.
 
@@ -617,24 +680,89 @@ def load_map(path: str | os.PathLike[str]) -> MapSpec:
     ------
     MapError
         For any problem: missing or unreadable file, YAML syntax error (with its line),
-        empty file, wrong structure or an impossible map. No other exception escapes for
-        bad file content.
+        empty file, wrong structure or an impossible map; an occupancy grid
+        (``map_server`` YAML), which has no start or goal (:func:`load_grid_map`). No other
+        exception escapes for bad file content.
     """
-    source = os.fspath(path)
-    try:
-        size = os.stat(source).st_size
-    except OSError:
-        size = 0  # _read_text reports the problem
-    if size > MAX_MAP_BYTES and Path(source).is_file():
+    data, source = read_map_document(path)
+    if is_grid_document(data):
         _Where(source).fail(
-            f"the file is {size / 2**20:.1f} MiB: at most {MAX_MAP_BYTES // 2**20} MiB per map "
-            f"(and {MAX_OBSTACLES} obstacles)"
+            "an occupancy grid (ROS map_server YAML) has no start or goal: give them "
+            "(navstack run/plan/check --start x,y --goal x,y [--radius r], or load_grid_map)"
         )
-    text = _read_text(source)
-    data = _parse_yaml(text, source)
-    if data is None:
-        _Where(source).fail("the file is empty (no YAML document)")
     return parse_map(data, source=source)
+
+
+DEFAULT_GRID_RADIUS = 0.25
+"""Robot radius r on an occupancy grid when none is given, m."""
+
+
+def load_grid_map(
+    path: str | os.PathLike[str],
+    *,
+    start: Sequence[float],
+    goal: Sequence[float],
+    robot_radius: float = DEFAULT_GRID_RADIUS,
+    start_heading: float = 0.0,
+    unknown_occupied: bool = True,
+) -> MapSpec:
+    """A validated 2-D map from a ROS ``map_server`` YAML and its image.
+
+    The occupied (and, by default, unknown) cells become static boxes
+    (:mod:`navstack.world.grid`); the bounds are the grid's extent.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``map_server`` YAML.
+    start, goal : sequence of float, shape (2,)
+        Start and goal, m.
+    robot_radius : float
+        Avoidance radius r, m.
+    start_heading : float
+        Start heading, rad.
+    unknown_occupied : bool
+        Whether unknown cells are obstacles.
+
+    Returns
+    -------
+    MapSpec
+
+    Raises
+    ------
+    MapError
+        A bad grid file or image, too many boxes, or a start or goal the map's checks refuse.
+    """
+    data, source = read_map_document(path)
+    if not is_grid_document(data):
+        _Where(source).fail("not an occupancy grid (a map_server YAML has image and resolution)")
+    grid = grid_from_document(data, source, unknown_occupied=unknown_occupied)
+    boxes = _grid_obstacles(grid, _Where(source))
+    (x0, y0), (x1, y1) = grid.bounds()
+    spec = MapSpec(
+        name=_default_name(source),
+        dim=2,
+        bounds_low=(x0, y0),
+        bounds_high=(x1, y1),
+        robot_radius=robot_radius,
+        start=tuple(float(v) for v in start),
+        start_heading=start_heading,
+        goal=tuple(float(v) for v in goal),
+        obstacles=tuple(boxes),
+        source=source,
+    )
+    validate_map(spec)
+    return spec
+
+
+def _grid_obstacles(grid: OccupancyGrid, where: _Where) -> list[Obstacle]:
+    boxes = grid_boxes(grid)
+    if len(boxes) > MAX_OBSTACLES:
+        where.fail(
+            f"the grid's occupied cells make {len(boxes)} boxes: at most {MAX_OBSTACLES} per "
+            "map (use a coarser resolution)"
+        )
+    return list(boxes)
 
 
 # --------------------------------------------------------------------------------------------
