@@ -9,7 +9,8 @@ from every static obstacle. The same seed gives the same path. Presets by name l
 repository's ``planners/`` folder (:func:`load_preset`).
 """
 
-from navstack.planning.config import ALGORITHMS, PlannerConfig
+from navstack.planning.algorithms import ALGORITHMS
+from navstack.planning.config import PlannerConfig
 from navstack.planning.ompl_planner import PlanningError, path_is_valid, plan
 from navstack.planning.presets import load_preset, preset_names
 from navstack.planning.types import PlannerTree, PlanResult, PlanStatus, path_length

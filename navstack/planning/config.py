@@ -4,12 +4,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
 
 from navstack.errors import ConfigError
+from navstack.planning.algorithms import check_params, resolve
 
-Algorithm = Literal["rrt", "rrtstar"]
-ALGORITHMS: tuple[Algorithm, ...] = ("rrt", "rrtstar")
 MAX_TIME_BUDGET = 86400.0
 """Longest planning time accepted, s (OMPL's timed stop condition overflows at ~1e10 s and
 then stops at once)."""
@@ -21,20 +19,30 @@ class PlannerConfig:
 
     Attributes
     ----------
-    algorithm : {"rrt", "rrtstar"}
-        OMPL's RRT or RRT*.
+    algorithm : str
+        The OMPL planner: a name of :data:`~navstack.planning.algorithms.ALGORITHMS` (``rrt``,
+        ``rrtstar``, ``rrtconnect``, ``prmstar``, ``bitstar``, ...) or the name of any
+        ``ompl.geometric`` planner class.
     goal_bias : float
-        Fraction of samples drawn at the goal (thesis section 3.1: 0.05).
+        Fraction of samples drawn at the goal (thesis section 3.1: 0.05); set on planners
+        that have one (the RRT family, KPIECE1), ignored by the others.
     range : float or None
-        Longest tree edge, m; ``None`` lets OMPL choose (a fifth of the space's extent).
+        Longest tree edge, m, on planners that have one; ``None`` lets OMPL choose (a fifth
+        of the space's extent).
     time_budget : float
         Wall-clock limit of the solve, s.
     stop_at_first : bool
-        Stop at the first exact solution. RRT does so by itself; for RRT* this sets the cost
-        threshold to infinity ("any path is good enough").
+        Stop at the first exact solution. RRT does so by itself; for an optimizing planner
+        (RRT*, PRM*, BIT*, ...) this sets the cost threshold to infinity ("any path is good
+        enough") and adds OMPL's exact-solution stop.
     iterations : int or None
         If set, stop after this many iterations instead of (or before) the time budget: the
-        same seed then gives the same path for RRT* too, whatever the machine's speed.
+        same seed then gives the same path whatever the machine's speed (planners that count
+        iterations: the RRT* family).
+    params : tuple of (str, value) pairs
+        Further planner parameters, each set through OMPL's setter
+        (``("samples_per_batch", 200)`` calls ``setSamplesPerBatch(200)``); a preset writes
+        them as a mapping.
     margin : float
         Planning margin, m: states and segments keep ``r + margin`` from every static
         obstacle, so the shared controller tracks the plan without switching to avoidance.
@@ -50,7 +58,7 @@ class PlannerConfig:
         against the world and dropped (the raw path kept) if any state or segment is invalid.
     """
 
-    algorithm: Algorithm = "rrt"
+    algorithm: str = "rrt"
     goal_bias: float = 0.05
     range: float | None = None
     time_budget: float = 10.0
@@ -60,12 +68,13 @@ class PlannerConfig:
     adapt_margin: bool = True
     goal_tolerance: float = 0.05
     simplify: bool = True
+    params: tuple[tuple[str, float | int | bool], ...] = ()
 
     def __post_init__(self) -> None:
-        if self.algorithm not in ALGORITHMS:
-            raise ConfigError(
-                f"planner algorithm must be one of {', '.join(ALGORITHMS)}, got {self.algorithm!r}"
-            )
+        if not isinstance(self.algorithm, str):
+            raise ConfigError(f"planner algorithm must be a name, got {self.algorithm!r}")
+        algorithm = resolve(self.algorithm)
+        check_params(algorithm, dict(self.params))
         if not (math.isfinite(self.goal_bias) and 0.0 <= self.goal_bias <= 1.0):
             raise ConfigError(f"planner goal_bias must be in [0, 1], got {self.goal_bias}")
         if self.range is not None and not (math.isfinite(self.range) and self.range > 0):
@@ -82,3 +91,15 @@ class PlannerConfig:
             raise ConfigError(f"planner margin must be >= 0 m, got {self.margin}")
         if self.iterations is not None and self.iterations < 1:
             raise ConfigError(f"planner iterations must be >= 1, got {self.iterations}")
+        if self.iterations is not None and not counts_iterations(self.algorithm):
+            raise ConfigError(
+                f"planner iterations: {self.algorithm} does not count iterations (the RRT* "
+                "family does); use time_budget"
+            )
+
+
+def counts_iterations(algorithm: str) -> bool:
+    """Whether the OMPL planner ``algorithm`` reports ``numIterations`` (the RRT* family)."""
+    from ompl import geometric as og
+
+    return hasattr(getattr(og, resolve(algorithm).ompl_class), "numIterations")

@@ -32,6 +32,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from navstack.errors import NavstackError
+from navstack.planning.algorithms import resolve, setter_name
 from navstack.planning.config import PlannerConfig
 from navstack.planning.types import PlannerTree, PlanResult, PlanStatus
 from navstack.world.checks import MAX_MAGNITUDE
@@ -146,6 +147,10 @@ def _tree(si: ob.SpaceInformation, ss: og.SimpleSetup, dim: int) -> PlannerTree:
     return PlannerTree(vertices=vertices, edges=edges)
 
 
+def _no_tree(dim: int) -> PlannerTree:
+    return PlannerTree(vertices=np.zeros((0, dim)), edges=np.zeros((0, 2), dtype=np.int64))
+
+
 def plan(
     world: World,
     start: Sequence[float],
@@ -231,19 +236,25 @@ def plan(
         s0[i], s1[i] = float(start[i]), float(goal[i])
     ss.setStartAndGoalStates(s0, s1, cfg.goal_tolerance)
 
-    planner = og.RRT(si) if cfg.algorithm == "rrt" else og.RRTstar(si)
-    planner.setGoalBias(cfg.goal_bias)
-    if cfg.range is not None:
+    algorithm = resolve(cfg.algorithm)
+    planner = getattr(og, algorithm.ompl_class)(si)
+    if hasattr(planner, "setGoalBias"):
+        planner.setGoalBias(cfg.goal_bias)
+    if cfg.range is not None and hasattr(planner, "setRange"):
         planner.setRange(cfg.range)
+    for key, value in cfg.params:
+        getattr(planner, setter_name(key))(value)
     ss.setPlanner(planner)
     objective = ob.PathLengthOptimizationObjective(si)
-    if cfg.algorithm == "rrtstar" and cfg.stop_at_first:
+    if algorithm.optimizing and cfg.stop_at_first:
         objective.setCostThreshold(ob.Cost(math.inf))  # RRT* ignores the exact-solution stop
     ss.setOptimizationObjective(objective)
     ss.setup()
+    has_cost = hasattr(planner, "bestCost")
+    counts = hasattr(planner, "numIterations")
 
     def best_cost() -> float:
-        if cfg.algorithm != "rrtstar":
+        if not has_cost:
             return math.nan
         c = float(planner.bestCost().value())
         return c if math.isfinite(c) else math.nan
@@ -257,25 +268,27 @@ def plan(
         if progress is not None and now >= next_report[0]:
             next_report[0] = now + _PROGRESS_PERIOD
             progress(now - t0, best_cost())
-        if (
-            cfg.iterations is not None
-            and cfg.algorithm == "rrtstar"
-            and planner.numIterations() >= cfg.iterations
-        ):
+        if cfg.iterations is not None and counts and planner.numIterations() >= cfg.iterations:
             return True
         return now >= deadline
 
-    if progress is None and cfg.iterations is None:
-        ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)  # no Python call per iteration
+    if algorithm.threaded or (progress is None and cfg.iterations is None):
+        # no Python call per iteration (and none from a planner's own thread: no progress)
+        ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)
     else:
         ptc = ob.PlannerTerminationCondition(should_stop)
+    if cfg.stop_at_first and algorithm.name not in ("rrt", "rrtstar"):
+        # planners that keep going after a first path (AORRTC, PRM's roadmap growth) stop at
+        # it; RRT stops by itself and RRT* by its cost threshold, so theirs stays as it was
+        exact_stop = ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition())
+        ptc = ob.plannerOrTerminationCondition(ptc, exact_stop)
     ss.solve(ptc)
     planning_time = time.perf_counter() - t0
     del ptc
 
     exact = bool(ss.haveExactSolutionPath())
     have = bool(ss.haveSolutionPath())
-    tree = _tree(si, ss, dim)
+    tree = _tree(si, ss, dim) if algorithm.tree else _no_tree(dim)
     empty = np.zeros((0, dim))
     if not have:
         return PlanResult(

@@ -1,7 +1,8 @@
 """Named planner presets: the YAML files in the repository's ``planners/`` folder.
 
 A preset is a :class:`~navstack.planning.config.PlannerConfig` written as a mapping of its
-field names, plus an optional ``description``. ``load_preset("rrt")`` reads
+field names (``params`` as a mapping of OMPL parameter names), plus an optional
+``description``. ``load_preset("rrt")`` reads
 ``planners/rrt.yaml``; a value that names an existing ``.yaml`` file is read from there.
 """
 
@@ -48,6 +49,16 @@ def _value(source: str, key: str, value: Any) -> Any:
         if not isinstance(value, str):
             raise ConfigError(f"{source}: algorithm: expected a name, got {value!r}")
         return value
+    if key == "params":
+        if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
+            raise ConfigError(
+                f"{source}: params: expected a mapping of OMPL parameter names to values, "
+                f"got {value!r}"
+            )
+        for k, v in value.items():
+            if not isinstance(v, bool | int | float) or not math.isfinite(_as_float(v)):
+                raise ConfigError(f"{source}: params.{k}: expected a finite number, got {v!r}")
+        return tuple(sorted(value.items()))
     if isinstance(value, bool):
         if "bool" in str(kind):
             return value

@@ -233,7 +233,7 @@ def test_every_bundled_preset_loads_and_unknown_names_get_a_suggestion() -> None
     for name in names:
         cfg = load_preset(name)
         assert cfg.goal_bias == 0.05  # the thesis's goal bias in every bundled preset
-    with pytest.raises(UnknownNameError, match=r"did you mean 'rrtstar'.*known: rrt"):
+    with pytest.raises(UnknownNameError, match=r"did you mean 'rrtstar'.*known: aorrtc"):
         load_preset("rrtstr")
     assert load_preset(str(PRESET_DIR / "rrt.yaml")) == load_preset("rrt")
 
@@ -241,7 +241,9 @@ def test_every_bundled_preset_loads_and_unknown_names_get_a_suggestion() -> None
 @pytest.mark.parametrize(
     ("data", "message"),
     [
-        ({"algorithm": "prm"}, "algorithm must be one of rrt, rrtstar"),
+        ({"algorithm": "prn"}, "algorithm 'prn' is not an OMPL geometric planner .did you mean"),
+        ({"algorithm": "rrt", "params": {"samples": 3}}, "'samples': RRT has no setSamples"),
+        ({"algorithm": "rrt", "iterations": 100}, "iterations: rrt does not count iterations"),
         ({"goal_bais": 0.05}, "unknown key 'goal_bais' .did you mean 'goal_bias'"),
         ({"goal_bias": 1.5}, r"goal_bias must be in \[0, 1\]"),
         ({"range": "far"}, "range: expected a finite number"),

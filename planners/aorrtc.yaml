@@ -1,0 +1,8 @@
+description: AORRTC (asymptotically optimal RRT-Connect), stop at the first path, simplified
+algorithm: aorrtc
+range: 5.0
+time_budget: 10.0
+stop_at_first: true
+margin: 0.25
+goal_tolerance: 0.05
+simplify: true

@@ -1,0 +1,8 @@
+description: FMT* (fast marching tree over one batch of 2000 samples), simplified
+algorithm: fmt
+time_budget: 10.0
+stop_at_first: true
+margin: 0.25
+goal_tolerance: 0.05
+simplify: true
+params: {num_samples: 2000}

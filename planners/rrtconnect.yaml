@@ -1,0 +1,8 @@
+description: RRT-Connect (two trees grown toward each other), stop at the first path, simplified; fast through narrow passages
+algorithm: rrtconnect
+range: 5.0            # m, longest tree edge
+time_budget: 10.0     # s
+stop_at_first: true
+margin: 0.25          # m, clearance kept beyond the avoidance radius r
+goal_tolerance: 0.05  # m
+simplify: true
