@@ -113,6 +113,12 @@ def _wait_rows(db: Path, at_least: int, timeout: float = 60.0) -> int:
     raise AssertionError(f"{db} did not reach {at_least} rows")
 
 
+def _default_sigint() -> None:
+    """In the child: SIGINT raises KeyboardInterrupt again. A parallel test runner's worker
+    may ignore SIGINT, and an ignored signal stays ignored across exec."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start(spec: Path, db: Path, *extra: str) -> subprocess.Popen[bytes]:
     return subprocess.Popen(
         [
@@ -123,6 +129,7 @@ def _start(spec: Path, db: Path, *extra: str) -> subprocess.Popen[bytes]:
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         start_new_session=True,
+        preexec_fn=_default_sigint,
     )
 
 
