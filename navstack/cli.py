@@ -60,6 +60,8 @@ from navstack.world.spec import MapSpec
 
 EXIT_BAD_INPUT = 2
 
+NO_FILES_HINT = "no files written (add --out DIR for the metrics, per-tick CSVs and figures)"
+
 
 def _all_names(what: str) -> list[str]:
     """Every robot's layer or law names, sorted, without repeats."""
@@ -545,6 +547,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 folder, spec, mission, _settings(args), figures=not args.no_figures
             )
         print(f"wrote {len(files)} files to {args.out}/")
+    else:
+        print(NO_FILES_HINT)
     return _worst([m.status for m in missions.values()])
 
 
@@ -567,6 +571,8 @@ def _run_without_plan(
             args.out, spec, results, _settings(args), robot=kind, figures=not args.no_figures
         )
         print(f"wrote {len(files)} files to {args.out}/")
+    else:
+        print(NO_FILES_HINT)
     return _worst([res.status for res in results.values()])
 
 
@@ -590,6 +596,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
         files = write_plan(args.out, spec, res, _settings(args), figures=not args.no_figures)
         print(f"wrote {len(files)} files to {args.out}/")
+    else:
+        print(NO_FILES_HINT)
     return 0 if res.status is PlanStatus.EXACT else ExitStatus.PLANNER_FAILED.exit_code
 
 

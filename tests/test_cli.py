@@ -244,3 +244,14 @@ def test_an_unknown_flag_with_nothing_close_gets_no_hint(
     err = capsys.readouterr().err
     assert "unrecognized arguments: --zzzzzz" in err
     assert "did you mean" not in err
+
+
+def test_a_run_without_out_says_that_nothing_was_written(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from navstack.cli import NO_FILES_HINT
+
+    assert main(["run", "maps/fig3_1.yaml", "--no-plan", "--duration", "2"]) in (0, 3)
+    assert capsys.readouterr().out.strip().splitlines()[-1] == NO_FILES_HINT
+    assert main(["plan", "maps/fig3_1.yaml"]) == 0
+    assert capsys.readouterr().out.strip().splitlines()[-1] == NO_FILES_HINT

@@ -630,6 +630,19 @@ def _parse_yaml(text: str, source: str) -> object:
         _Where(source).fail(_yaml_error_message(exc, text))
 
 
+BUNDLED_MAPS = Path(__file__).resolve().parents[2] / "maps"
+"""The repository's ``maps/`` folder (its maps load by name: ``load_map("fig3_1")``)."""
+
+
+def bundled_map_path(name: str) -> str:
+    """``name`` itself, or the bundled map it names when no such file exists: ``"fig3_1"``
+    or ``"liveness/hole_10"`` (no ``.yaml``) is ``maps/fig3_1.yaml`` from any directory."""
+    if Path(name).suffix or Path(name).exists():
+        return name
+    candidate = BUNDLED_MAPS / f"{name}.yaml"
+    return str(candidate) if candidate.is_file() else name
+
+
 def read_map_document(path: str | os.PathLike[str]) -> tuple[object, str]:
     """Read and parse a YAML map file (a navstack map or a ``map_server`` grid).
 
@@ -645,7 +658,7 @@ def read_map_document(path: str | os.PathLike[str]) -> tuple[object, str]:
     MapError
         Missing, unreadable, too large, empty, or not YAML.
     """
-    source = os.fspath(path)
+    source = bundled_map_path(os.fspath(path))
     try:
         size = os.stat(source).st_size
     except OSError:
@@ -668,13 +681,15 @@ def load_map(path: str | os.PathLike[str]) -> MapSpec:
     Parameters
     ----------
     path : str or os.PathLike
-        The map file (format: ``maps/README.md``). Lengths in metres, angles in degrees.
+        The map file (format: ``maps/README.md``), or the name of a bundled map without
+        ``.yaml`` (``"fig3_1"``: :func:`bundled_map_path`). Lengths in metres, angles in
+        degrees.
 
     Returns
     -------
     MapSpec
         The validated map, angles in radians; ``name`` defaults to the file stem and
-        ``source`` is ``path``.
+        ``source`` is the file read.
 
     Raises
     ------
