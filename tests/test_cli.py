@@ -163,7 +163,7 @@ def test_unknown_planner_and_unreachable_goal(
 ) -> None:
     assert main(["plan", str(MAPS / "bug_trap.yaml"), "--planner", "rrtstr"]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "did you mean 'rrtstar'" in err and "known: rrt" in err
+    assert err.count("\n") == 1 and "did you mean 'rrtstar'" in err and "known: aorrtc" in err
     walled = tmp_path / "walled.yaml"
     walled.write_text(
         "dimension: 2\nbounds: {low: [0, 0], high: [20, 20]}\nrobot_radius: 0.3\n"

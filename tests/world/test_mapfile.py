@@ -366,7 +366,7 @@ ERROR_CASES: list[tuple[str, Edit, str, str]] = [
         lambda d: {**d, "obstacle": []},
         "",
         "unknown key 'obstacle' (did you mean 'obstacles'?); allowed: bounds, dimension, goal,"
-        " name, obstacles, robot_radius, start, unplanned",
+        " grid, name, obstacles, robot_radius, start, unplanned",
     ),
     (
         "non-string key",
