@@ -190,10 +190,11 @@ def _resolve(path: str, base: Path, where: Where) -> str:
     where.fail(f"no such map file {path!r}")
 
 
-_UNHASHED = (("follow", "waypoints"), ("replan", False))
+_UNHASHED = (("follow", "waypoints"), ("replan", False), ("slide", False))
 """Parameters left out of the spec hash at these values: the one plan followed waypoint by
-waypoint, the behaviour before path following and replanning existed. A committed spec that
-sets them keeps the hash (and the trials) of its committed report."""
+waypoint and the quad-rotor's avoidance without its slide, the behaviour before path
+following, replanning and the slide existed. A committed spec that sets them keeps the hash
+(and the trials) of its committed report."""
 
 
 def _hashed(params: dict[str, Any]) -> dict[str, Any]:

@@ -1,3 +1,26 @@
+quad_field_406:
+  avoidance: shared
+  direction:
+  - 0.0
+  - 0.0
+  - 0.0
+  dt: 0.01
+  duration: 40.0
+  enters: false
+  expect: safe
+  mode: uniform
+  preset: qdrone
+  seed: 994650892
+  slide: true
+  why: 'quad_field_1000 trial 406 (planner none, seed_sim 994650892) with the slide
+    on: entered by 3.05 mm; the robot hovered millimetres from wall_a''s end while
+    braking away from a sphere (p_n), and wall_a''s barrier row was linearised at
+    a worst point searched to 1 cm, whose direction was off by tens of degrees: the
+    row said +22 mm/s where the margin fell at 5 mm/s, and the slide''s wish, which
+    the row let through, pushed the robot into the wall; inside the region the row''s
+    sign reversed. Fixed in the controller (barrier_row_point: rows refined to 0.1
+    d within 10 cm of the surface, linearised on the inward normal inside; no slide
+    once any row''s margin is negative): +4.3 mm. Without the slide: +50.8 mm, unchanged'
 quad_field_826:
   avoidance: shared
   direction:

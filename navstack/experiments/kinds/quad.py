@@ -48,6 +48,7 @@ from navstack.experiments.seeding import TrialSeeds
 from navstack.planning import PlannerConfig, load_preset
 from navstack.registry import unknown_name_message
 from navstack.robots.quad.assumptions import QuadAssumptions
+from navstack.robots.quad.laws import QuadAvoidanceConfig
 from navstack.robots.quad.scenario import QUAD_LAYERS, QUAD_PRESETS, QUAD_SCENARIOS, QuadRunSpec
 from navstack.robots.registry import get_robot
 from navstack.sim.faults import FaultConfig, faults_from_mapping
@@ -57,6 +58,8 @@ from navstack.world.shapes import Sphere
 from navstack.world.spec import MapSpec
 
 QUAD_LAW = "chapter5"
+SLIDE_DEFAULT = QuadAvoidanceConfig().slide
+"""The ``slide`` parameter's default: the avoidance configuration's."""
 
 _PARAMS: dict[str, str] = {
     "plant": "translational or rigid (default: the thesis scenario's, else translational)",
@@ -68,6 +71,7 @@ _PARAMS: dict[str, str] = {
     "acceptance_radius": "waypoint acceptance radius, m (default 1; follow: waypoints)",
     "unplanned": "map, none, or {placement: random, count, radius, margin, gap, speed, heading}",
     "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (default none)",
+    "slide": "the avoidance's slide along a wide obstacle, beyond the thesis (default false)",
 }
 
 
@@ -79,6 +83,7 @@ def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
         "replan": True,
         "acceptance_radius": 1.0,
         "unplanned": "map",
+        "slide": SLIDE_DEFAULT,
     }
     out.update(params)
     if "plant" in out and out["plant"] not in ("translational", "rigid"):
@@ -93,6 +98,7 @@ def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
             f"expected uniform, constant or none, got {out['disturbance']!r}"
         )
     check_following(out, where)
+    P.flag(out["slide"], where.key("slide"))
     for key in ("duration", "acceptance_radius"):
         if key in out:
             v = P.number(out[key], where.key(key))
@@ -141,6 +147,7 @@ def _prepare(
             unknown_name_message("quad avoidance layer", layer, QUAD_LAYERS.names())
         )
     run = replace(run, disturbance=params["disturbance"], layer=layer, **changes)
+    run = replace(run, avoidance=replace(run.avoidance, slide=bool(params["slide"])))
     config: PlannerConfig | None = None
     if planner != NO_PLANNER:
         if run.target is not None:

@@ -533,7 +533,7 @@ class QuadSharedController:
                 if (
                     self.config.avoidance.slide
                     and not reference.moving
-                    and worst.margin >= 0.0
+                    and min(c.margin for c in (worst, *near)) >= 0.0
                     and not np.any(v_o)
                     and not _any_moving(candidates, [c.obstacle_id for c in near])
                 ):
@@ -558,7 +558,9 @@ class QuadSharedController:
                     p,
                     v,
                     u,
-                    np.stack([p_n, *(c.point for c in near)]),
+                    np.stack([self._row_point(candidates, c, p, v) for c in (worst, *near)])
+                    if self.config.avoidance.slide
+                    else np.stack([p_n, *(c.point for c in near)]),
                     np.array([worst.margin, *(c.margin for c in near)]),
                     self.u_max,
                     self.alpha,
@@ -592,6 +594,16 @@ class QuadSharedController:
                 return u, QuadMemory(1, p_n.copy(), oid), info
             return u, QuadMemory(1, p_n.copy(), oid, slide, t), info
         return u, QuadMemory(0, slide=memory.slide, slide_time=memory.slide_time), info
+
+    def _row_point(self, cands: Sequence[Candidate], cp: ClosestPoint, p: Array, v: Array) -> Array:
+        """The point a barrier row of :func:`shared_avoidance_command` is linearised at
+        (:func:`barrier_row_point`); a moving obstacle's point unchanged."""
+        for c in cands:
+            if c.region.obstacle_id == cp.obstacle_id:
+                if c.moving:
+                    return cp.point
+                return barrier_row_point(c.region, p, v, cp, self.u_max, self.alpha_max)
+        return cp.point
 
     def _previous_slide(self, memory: QuadMemory, t: float) -> Array | None:
         """The slide direction to keep (None: choose afresh): the last one, within this
@@ -714,6 +726,66 @@ class QuadSharedController:
             if cp is not None and cp.margin <= sw.exit_margin:
                 return margin, 1, first
         return margin, 0, first
+
+
+ROW_PRECISION = 0.1
+"""Tolerance of a barrier row's point relative to the robot's distance from that surface:
+the point is refined to ``min(1 cm, ROW_PRECISION d)``."""
+
+ROW_DEPTH = 1.0
+"""Distance of the virtual point behind the surface that linearises a row from inside its
+region, m (:func:`barrier_row_point`)."""
+
+
+def barrier_row_point(
+    region: Region,
+    p: Array,
+    v: Array,
+    cp: ClosestPoint,
+    u_max: Array,
+    alpha_max: float,
+) -> Array:
+    """The fixed point whose margin rate (:func:`~navstack.robots.quad.laws.margin_rate`) is
+    the rate of ``g_k``, the minimum over the region's surface, shape (3,), m.
+
+    The envelope theorem makes the rate at the minimising point the rate of the minimum, but
+    only at that point: with the point off by ``δq`` the direction ``p - p_k`` is off by about
+    ``δq / d`` (``d`` the robot's distance from the surface), and so is the rate's
+    ``∇_p g_k · v``. The worst points are searched to 1 cm; a robot a few millimetres from a
+    surface, sliding along it, then gets a row whose rate is wrong by tens of mm/s, in either
+    direction (``tests/regressions/quad_field_406.yaml``: a row said +22 mm/s where the
+    margin fell at 5 mm/s, and the slide's wish, which such a row let through, pushed the
+    robot into the wall). So within 10 cm of the surface the point is refined from ``cp``
+    to ``min(1 cm, ROW_PRECISION d)``.
+
+    Inside the region (or on it) the margin is the signed distance and the nearest point
+    lies *outside*, where the braking margin of a fixed point reverses sign: moving deeper
+    would look like moving away. The row is then linearised at a point ``ROW_DEPTH`` behind
+    the surface along the inward normal at the nearest point: ``∇_p`` of its distance is the
+    outward normal (the signed distance's gradient) and its braking term brakes outward.
+
+    Parameters
+    ----------
+    region : Region
+        The obstacle's avoidance region.
+    p, v : ndarray, shape (3,)
+        Robot state, m and m/s.
+    cp : ClosestPoint
+        The searched worst point of that region.
+    u_max : ndarray, shape (3,)
+        Limits, m/s².
+    alpha_max : float
+        ``||α||``, m/s².
+    """
+    sd, near = region.signed_distance(p)
+    if sd <= 0.0:
+        n = np.asarray(region.normal(near[None, :])[0], dtype=np.float64)
+        return np.asarray(p - ROW_DEPTH * n, dtype=np.float64)
+    tol = ROW_PRECISION * sd
+    if tol >= 1e-2:
+        return cp.point
+    fine = refine_from(region, p, v, u_max, alpha_max, cp.point, step=2e-2, tol=max(tol, 1e-8))
+    return fine.point if fine.margin <= cp.margin else cp.point
 
 
 def _velocity_of(cands: Sequence[Candidate], obstacle_id: str) -> Array:

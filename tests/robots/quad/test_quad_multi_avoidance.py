@@ -9,17 +9,25 @@ import numpy as np
 import pytest
 
 from navstack.errors import ConfigError
-from navstack.robots.quad.geometry import braking_margin, max_accel_along
+from navstack.robots.quad.geometry import (
+    Region,
+    braking_margin,
+    closest_point,
+    make_region,
+    max_accel_along,
+)
 from navstack.robots.quad.laws import (
     QuadAvoidanceConfig,
     margin_rate,
     shared_avoidance_command,
 )
+from navstack.robots.quad.shared import barrier_row_point
 from navstack.robots.quad.translational import (
     TranslationalConfig,
     TranslationalModel,
     TranslationalState,
 )
+from navstack.world.shapes import Box, Sphere
 
 U_MAX = np.array([1.0, 1.0, 1.5])
 ALPHA = np.array([0.1, 0.1, 0.2])
@@ -162,3 +170,61 @@ def test_avoidance_config_is_validated() -> None:
         QuadAvoidanceConfig(kind="both")  # type: ignore[arg-type]
     with pytest.raises(ConfigError, match="rate"):
         QuadAvoidanceConfig(rate=0.0)
+
+
+# -- the rows' points (quad_field_406) ---------------------------------------------------------
+
+
+def _min_rate(region: Region, p: np.ndarray, v: np.ndarray, a: np.ndarray) -> float:
+    """Rate of the margin's minimum over the surface along ``(v, a)``, m/s: a central
+    difference of the minimum itself, searched to 1 nm."""
+    h = 1e-3
+
+    def g(q: np.ndarray, w: np.ndarray) -> float:
+        return closest_point(region, q, w, U_MAX, A_MAX, tol=1e-9, starts=4).margin
+
+    return (
+        g(p + h * v + 0.5 * h * h * a, v + h * a) - g(p - h * v + 0.5 * h * h * a, v - h * a)
+    ) / (2 * h)
+
+
+def _row_rate(point: np.ndarray, p: np.ndarray, v: np.ndarray, a: np.ndarray) -> float:
+    c, grad = margin_rate(p, v, point[None, :], U_MAX, A_MAX)
+    return float(c[0] + grad[0] @ a)
+
+
+def test_a_row_millimetres_from_a_surface_has_the_rate_of_the_minimum() -> None:
+    """quad_field_406 at t = 10.14 s: 1.9 mm from the end of wall_a, sliding along it at
+    7 cm/s. The worst point searched to 1 cm (as every near obstacle's is) gives a row that
+    says the margin grows at 5 cm/s; it falls at 4 cm/s. The row's point
+    (:func:`barrier_row_point`) gives the minimum's rate."""
+    wall = make_region(
+        Box(id="wall_a", center=(-0.75, -0.35, 0.75), size=(0.3, 0.9, 1.5), yaw=np.radians(75)),
+        0.25,
+    )
+    p = np.array([-0.112759, -0.683326, 0.407984])
+    v = np.array([0.005611, 0.071783, -0.014897])
+    a = np.array([-0.0741, 0.24, -0.0528])
+    assert 0.0 < wall.signed_distance(p)[0] < 2e-3
+    coarse = closest_point(wall, p, v, U_MAX, A_MAX, tol=1e-2, starts=1)
+    true = _min_rate(wall, p, v, a)
+    assert true < -0.03
+    assert _row_rate(coarse.point, p, v, a) > 0.03  # the 1 cm point: the wrong sign
+    row = barrier_row_point(wall, p, v, coarse, U_MAX, A_MAX)
+    assert abs(_row_rate(row, p, v, a) - true) < 1e-3
+
+
+def test_a_row_from_inside_the_region_falls_as_the_robot_goes_deeper() -> None:
+    """Inside the region the margin is the signed distance; the nearest surface point lies
+    outside, where a fixed point's margin *grows* as the robot goes deeper. The row's point
+    behind the surface gives the signed distance's rate, and brakes outward."""
+    sphere = make_region(Sphere(id="s", center=(1.0, 0.0, 0.0), radius=0.3), 0.25)
+    p = np.array([0.452, 0.0, 0.0])  # 2 mm inside the region's surface at x = 0.45
+    v = np.array([0.05, 0.02, 0.0])  # deeper at 5 cm/s, and along
+    cp = closest_point(sphere, p, v, U_MAX, A_MAX)
+    assert cp.margin < 0.0
+    assert _row_rate(cp.point, p, v, np.zeros(3)) > 0.0  # the nearest point: wrong sign
+    row = barrier_row_point(sphere, p, v, cp, U_MAX, A_MAX)
+    assert _row_rate(row, p, v, np.zeros(3)) == pytest.approx(-0.05, abs=2e-3)
+    _, grad = margin_rate(p, v, row[None, :], U_MAX, A_MAX)
+    assert float(grad[0] @ np.array([-1.0, 0.0, 0.0])) > 0.0  # braking outward raises it

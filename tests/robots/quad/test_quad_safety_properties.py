@@ -288,6 +288,7 @@ def save_regression(
         "dt": run.dt,
         "duration": run.duration,
         "avoidance": run.avoidance.kind,
+        "slide": run.avoidance.slide,
         "mode": case.mode,
         "direction": list(case.direction),
         "expect": expect,
@@ -308,7 +309,9 @@ def _load_regressions() -> list[tuple[str, QuadCase, str, bool]]:
             seed=s["seed"],
             dt=s["dt"],
             duration=s["duration"],
-            avoidance=QuadAvoidanceConfig(kind=s.get("avoidance", "shared")),
+            avoidance=QuadAvoidanceConfig(
+                kind=s.get("avoidance", "shared"), slide=bool(s.get("slide", False))
+            ),
         )
         direction = tuple(float(x) for x in s["direction"])
         case = QuadCase(spec=spec, run=run, mode=s["mode"], direction=direction)  # type: ignore[arg-type]
