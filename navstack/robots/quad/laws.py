@@ -339,6 +339,85 @@ def margin_rate(
     return np.asarray(c, dtype=np.float64), grad
 
 
+@dataclass(frozen=True, slots=True)
+class BoundRows:
+    """Barrier rows of the map's bounds (:func:`bound_rows`): ``ḣ_j = c_j + G_j · (u - δ)``.
+
+    Attributes
+    ----------
+    c : ndarray, shape (m,)
+        m/s.
+    grad : ndarray, shape (m, 3)
+        s.
+    margins : ndarray, shape (m,)
+        ``h_j``, m.
+    """
+
+    c: Array
+    grad: Array
+    margins: Array
+
+
+def bound_rows(
+    position: Array,
+    velocity: Array,
+    low: Array,
+    high: Array,
+    u_max: Array,
+    alpha: Array,
+    rate: float,
+) -> BoundRows:
+    """The faces of the map's bounds whose barrier row can bind (beyond the thesis).
+
+    The run ends ``out_of_bounds`` when the robot's centre leaves the box ``low <= p <=
+    high``, so each face is a surface the centre may not cross (its "avoidance region" is
+    the outside of the box; r plays no part: a start r from the bounds, as in Fig 6.7,
+    starts with ``h = r``, not on the surface). The box is axis-aligned and the limits are
+    per axis, so braking to a face is one axis of the double integrator: for the face on
+    axis ``i`` on side ``s`` (+1 high, -1 low) at distance ``d`` with approach speed ``w =
+    s v_i``, braking with ``u_i,max`` against ``α_i`` stops the approach within
+    ``w² / (2 D_i)``, ``D_i = u_i,max - α_i``; the margin is
+
+        h = d - w |w| / (2 D_i)           (the axis's (5.2), moving away counting as credit)
+
+    and ``ḣ = -w - (|w| / D_i) s (u_i - δ_i)``; full braking gives ``ḣ >= 0``. A face is
+    returned only when ``h <= R_i / κ + 5 cm``, ``R_i = |v_i| (1 + (u_i,max + α_i) / D_i)``
+    bounding ``|ḣ|`` over every command in the box: farther faces meet their row
+    ``ḣ >= -κ h`` whatever the command.
+
+    Parameters
+    ----------
+    position, velocity : ndarray, shape (3,)
+        Robot state, m and m/s.
+    low, high : ndarray, shape (3,)
+        The map's bounds, m.
+    u_max, alpha : ndarray, shape (3,)
+        Limits and disturbance bounds, m/s².
+    rate : float
+        κ, 1/s.
+    """
+    cs: list[float] = []
+    grads: list[Array] = []
+    hs: list[float] = []
+    for i in range(3):
+        decel = max(float(u_max[i] - alpha[i]), 1e-9)
+        vi = float(velocity[i])
+        reach = abs(vi) * (1.0 + float(u_max[i] + alpha[i]) / decel) / rate + 0.05
+        for side, d in ((1.0, float(high[i] - position[i])), (-1.0, float(position[i] - low[i]))):
+            w = side * vi
+            h = d - w * abs(w) / (2.0 * decel)
+            if h > reach:
+                continue
+            g = np.zeros(3)
+            g[i] = -abs(w) / decel * side
+            cs.append(-w)
+            grads.append(g)
+            hs.append(h)
+    if not cs:
+        return BoundRows(np.zeros(0), np.zeros((0, 3)), np.zeros(0))
+    return BoundRows(np.array(cs), np.stack(grads), np.array(hs))
+
+
 def shared_avoidance_command(
     position: Array,
     velocity: Array,
@@ -351,6 +430,7 @@ def shared_avoidance_command(
     rate: float,
     hold_pn: bool = True,
     wish: Array | None = None,
+    bounds: BoundRows | None = None,
 ) -> tuple[Array, str]:
     """The avoidance command with obstacles near their thresholds (module docstring).
 
@@ -377,6 +457,9 @@ def shared_avoidance_command(
         What the objective aims at instead of ``u_n``, m/s²: ``U_n,max`` plus the slide's
         tangential wish (:func:`slide_wish`). The rows are the same; only the objective moves.
         None: ``u_n`` (the command without the slide).
+    bounds : BoundRows, optional
+        Rows of the map's bounds (:func:`bound_rows`), held to ``ḣ_j >= -κ h_j`` like the
+        obstacles' rows; None: no bounds.
 
     Returns
     -------
@@ -401,6 +484,10 @@ def shared_avoidance_command(
     if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
         floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
     need = floor - c + worst_delta  # rows: grad_k · u >= need_k
+    if bounds is not None and len(bounds.c):
+        b_delta = np.abs(bounds.grad) @ np.asarray(alpha, dtype=float)
+        need = np.concatenate([need, -rate * bounds.margins - bounds.c + b_delta])
+        grad = np.vstack([grad, bounds.grad])
     if wish is None:
         target = u_n
         if np.all(grad @ u_n >= need - 1e-12):

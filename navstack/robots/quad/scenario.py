@@ -307,8 +307,19 @@ def build_quad_shared(spec: MapSpec, run: QuadRunSpec) -> QuadSharedController:
             model=run.model,
             switch=run.switch_config,
             avoidance=run.avoidance,
+            bounds=_bounds(spec),
         )
     )
+
+
+def _bounds(
+    spec: MapSpec,
+) -> tuple[tuple[float, float, float], tuple[float, float, float]] | None:
+    """The map's bounds as the controller takes them (None if the map has none)."""
+    lo, hi = spec.bounds_low, spec.bounds_high
+    if lo is None or hi is None:
+        return None
+    return (float(lo[0]), float(lo[1]), float(lo[2])), (float(hi[0]), float(hi[1]), float(hi[2]))
 
 
 @QUAD_LAYERS.register("apf")

@@ -79,10 +79,12 @@ from navstack.robots.quad.geometry import (
     refine_from,
 )
 from navstack.robots.quad.laws import (
+    BoundRows,
     QuadAvoidanceConfig,
     Reference,
     ReferenceSource,
     avoidance_command,
+    bound_rows,
     lyapunov,
     shared_avoidance_command,
     slide_direction,
@@ -159,12 +161,16 @@ class QuadControllerConfig:
         Switch design.
     avoidance : QuadAvoidanceConfig
         Avoidance command with several obstacles near (:mod:`~navstack.robots.quad.laws`).
+    bounds : tuple of two (x, y, z) or None
+        The map's bounds (low, high), m: with the slide, surfaces the avoidance command may
+        not cross (:func:`~navstack.robots.quad.laws.bound_rows`); None: no bounds.
     """
 
     radius: float
     model: TranslationalConfig
     switch: QuadSwitchConfig = field(default_factory=QuadSwitchConfig)
     avoidance: QuadAvoidanceConfig = field(default_factory=QuadAvoidanceConfig)
+    bounds: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.radius) and self.radius > 0):
@@ -568,6 +574,7 @@ class QuadSharedController:
                     self.config.avoidance.rate,
                     hold_pn=hold,
                     wish=wish,
+                    bounds=self._bound_rows(p, v),
                 )
             # reference of the unsafe mode: p_n moving with the tangential velocity (section 5.2)
             error = np.concatenate([p_n - p, -(v @ e) * e])
@@ -594,6 +601,14 @@ class QuadSharedController:
                 return u, QuadMemory(1, p_n.copy(), oid), info
             return u, QuadMemory(1, p_n.copy(), oid, slide, t), info
         return u, QuadMemory(0, slide=memory.slide, slide_time=memory.slide_time), info
+
+    def _bound_rows(self, p: Array, v: Array) -> BoundRows | None:
+        """The rows of the map's bounds that can bind (with the slide; None without)."""
+        b = self.config.bounds
+        if b is None or not self.config.avoidance.slide:
+            return None
+        lo, hi = np.asarray(b[0], dtype=float), np.asarray(b[1], dtype=float)
+        return bound_rows(p, v, lo, hi, self.u_max, self.alpha, self.config.avoidance.rate)
 
     def _row_point(self, cands: Sequence[Candidate], cp: ClosestPoint, p: Array, v: Array) -> Array:
         """The point a barrier row of :func:`shared_avoidance_command` is linearised at

@@ -44,6 +44,25 @@ def test_fig6_3_planned_and_flown_safely(seed: int) -> None:
     assert m["waypoints_reached"] == mission.plan.path.shape[0] - 1
 
 
+def test_fig6_3_with_the_slide_stays_inside_the_bounds_and_arrives() -> None:
+    """Seed 1 with the slide, one vertex at a time: the slide takes the quad under the large
+    sphere and down along it; without the bounds as barrier rows it left the flight space
+    through the floor (``out_of_bounds`` at t = 9.4 s). With them it slides along the floor,
+    7 mm above it, and arrives."""
+    spec, run = scenario("fig6_3", seed=1)
+    run = replace(run, avoidance=replace(run.avoidance, slide=True))
+    waypoints = SequencerConfig(follow="waypoints")
+    mission = run_mission(spec, run, load_preset("rrt"), sequencer=waypoints)
+    assert mission.status is ExitStatus.REACHED_GOAL
+    assert mission.metrics()["min_clearance_minus_r"] >= -1e-3
+    sim = mission.sim
+    assert sim is not None
+    low, high = np.asarray(spec.bounds_low), np.asarray(spec.bounds_high)
+    inside = np.minimum(sim.position - low, high - sim.position)
+    assert float(np.min(inside)) >= 0.0
+    assert float(np.min(sim.position[:, 2])) < low[2] + 0.1  # it did fly along the floor
+
+
 def test_cli_runs_a_3d_map_with_the_quad(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

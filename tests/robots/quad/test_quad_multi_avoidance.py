@@ -18,6 +18,7 @@ from navstack.robots.quad.geometry import (
 )
 from navstack.robots.quad.laws import (
     QuadAvoidanceConfig,
+    bound_rows,
     margin_rate,
     shared_avoidance_command,
 )
@@ -228,3 +229,53 @@ def test_a_row_from_inside_the_region_falls_as_the_robot_goes_deeper() -> None:
     assert _row_rate(row, p, v, np.zeros(3)) == pytest.approx(-0.05, abs=2e-3)
     _, grad = margin_rate(p, v, row[None, :], U_MAX, A_MAX)
     assert float(grad[0] @ np.array([-1.0, 0.0, 0.0])) > 0.0  # braking outward raises it
+
+
+# -- the bounds' rows ----------------------------------------------------------------------------
+
+
+def test_bound_rows_predict_the_margin_and_full_braking_meets_them() -> None:
+    """Each returned face: ``h`` and ``ḣ = c + G · a`` against a short exact step of the
+    model (away from ``w = 0``); braking with the axis's full limit against its worst δ keeps
+    ``ḣ >= 0``; faces farther than ``R_i / κ + 5 cm`` are left out."""
+    model = TranslationalModel(
+        TranslationalConfig(u_max=(1.0, 1.0, 1.5), v_max=None, alpha=(0.1, 0.1, 0.2))
+    )
+    low, high = np.array([-1.0, -1.0, 0.0]), np.array([1.0, 1.0, 2.0])
+    p = np.array([0.9, -0.95, 1.0])
+    v = np.array([0.3, -0.2, 0.0])
+    rows = bound_rows(p, v, low, high, U_MAX, ALPHA, 2.0)
+    assert len(rows.c) == 2  # x high and y low; z (at rest, 1 m away) cannot bind
+    np.testing.assert_allclose(rows.margins, [0.1 - 0.3**2 / 1.8, 0.05 - 0.2**2 / 1.8])
+    h = 1e-5
+    a = np.array([0.4, -0.7, 0.2])
+    s1 = model.step(TranslationalState(p, v), a, h)
+    after = bound_rows(s1.position, s1.velocity, low, high, U_MAX, ALPHA, 2.0)
+    np.testing.assert_allclose(
+        (after.margins - rows.margins) / h, rows.c + rows.grad @ a, atol=1e-4
+    )
+    brake = np.array([-1.0 + 0.1, 1.0 - 0.1, 0.0])  # u - δ with δ at its worst
+    assert np.all(rows.c + rows.grad @ brake >= -1e-9)
+    far = bound_rows(np.array([0.0, 0.0, 1.0]), v, low, high, U_MAX, ALPHA, 2.0)
+    assert len(far.c) == 0
+
+
+def test_the_avoidance_command_does_not_push_through_a_bound() -> None:
+    """A wish straight at the floor 2 cm below, at rest: the floor's row holds the command
+    to ``ḣ >= -κ h``; without the bounds the wish is flown."""
+    p, v = np.array([0.0, 0.0, 0.02]), np.array([0.0, 0.0, -0.05])
+    low, high = np.array([-5.0, -5.0, 0.0]), np.array([5.0, 5.0, 5.0])
+    point = np.array([[2.0, 0.0, 0.02]])  # an obstacle far ahead: p_n's row slack
+    u_n = max_accel_along(p - point[0], U_MAX)
+    wish = np.array([0.0, 0.0, -1.5])
+    rows = bound_rows(p, v, low, high, U_MAX, ALPHA, 2.0)
+    free, _ = shared_avoidance_command(
+        p, v, u_n, point, np.array([1.9]), U_MAX, ALPHA, A_MAX, 2.0, wish=wish
+    )
+    np.testing.assert_allclose(free, wish)
+    held, _ = shared_avoidance_command(
+        p, v, u_n, point, np.array([1.9]), U_MAX, ALPHA, A_MAX, 2.0, wish=wish, bounds=rows
+    )
+    rate = rows.c + rows.grad @ held - np.abs(rows.grad) @ ALPHA
+    assert np.all(rate >= -2.0 * rows.margins - 1e-9)
+    assert held[2] > -1.5 + 0.5
