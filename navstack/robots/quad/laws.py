@@ -65,13 +65,27 @@ fixed minimising point is the rate of the minimum over the surface, so it holds 
 it moves along the plate. The wish only chooses *which* command meeting the rows is flown;
 any command meeting them keeps every near obstacle's (5.2); the obstacles left out of the rows
 have ``g_k`` above ``R / κ``, where every command in the box meets their row (``|ġ_k| <= R``,
-the band of ``QuadSharedController._near``). Where no
-command meets them all the max-min branch is unchanged and ignores the wish. The slide is
-off where the rows are not a model of the truth: p_n's margin below zero ((5.2) has already
-failed: (5.9) alone pushes out), a moving p_n or moving near obstacle (the rows assume static
-points), a moving target (Fig 6.6: a side kept while the target circles to the other one
-left the quad 2 m behind it). Discrete time: the same as for the rows before (the entry test
-starts braking a tick early with a 2 cm margin); measured by the property tests.
+the band of ``QuadSharedController._near``). Where no command meets them all the max-min
+branch is unchanged and ignores the wish. Two conditions make "the rows" mean that
+(:func:`~navstack.robots.quad.shared.barrier_row_point`): the envelope theorem holds at the
+minimising point only, and a point searched to 1 cm a few millimetres from the surface gives a
+rate wrong by tens of mm/s, in either sign (``tests/regressions/quad_field_406.yaml``: the
+wish, which such a row let through, pushed the robot 3 mm into a wall it hovered beside while
+braking away from a sphere), so with the slide the rows' points are refined to a tenth of the
+distance; and inside a region the nearest point's fixed-point rate has the wrong sign, so
+there the row is the signed distance's. The slide is off where the rows are not a model of
+the truth: any row's margin below zero ((5.2) has already failed: (5.9) alone pushes out), a
+moving p_n or moving near obstacle (the rows assume static points), a moving target (Fig 6.6:
+a side kept while the target circles to the other one left the quad 2 m behind it).
+Discrete time: the same as for the rows before (the entry test starts braking a tick early
+with a 2 cm margin); measured by the property tests.
+
+The map's bounds (with the slide; beyond the thesis, which has no avoidance region for the
+walls of its flight space): the slide follows a surface wherever it leads, down through the
+floor under a sphere (Fig 6.3, seed 1) or out of the box beside a wall, and a run ends
+``out_of_bounds`` when the robot's centre leaves the bounds. Each face is one more row of the
+same QP (:func:`bound_rows`: the per-axis braking margin of the centre to the face, exact for
+an axis-aligned box and per-axis limits), so the command slides along a face instead.
 ``kind="thesis"`` never reaches this code: (5.9) alone, as before.
 """
 
@@ -416,6 +430,30 @@ def bound_rows(
     if not cs:
         return BoundRows(np.zeros(0), np.zeros((0, 3)), np.zeros(0))
     return BoundRows(np.array(cs), np.stack(grads), np.array(hs))
+
+
+def bounds_filter(u: Array, rows: BoundRows, u_max: Array, alpha: Array, rate: float) -> Array:
+    """``u`` held to the bounds' rows ``ḣ_j >= -κ h_j`` under every δ, m/s², shape (3,).
+
+    Each row constrains one axis (:func:`bound_rows`), so the closest command in the box that
+    meets them is ``u`` clipped per axis: a face on side ``s`` of axis ``i`` approached at
+    ``w > 0`` allows ``s u_i <= (D_i / w) (κ h - w) - α_i``. With faces on both sides
+    binding at once (a box narrower than two braking distances) the lower limit wins.
+    """
+    lo = -np.asarray(u_max, dtype=float)
+    hi = np.asarray(u_max, dtype=float).copy()
+    for c, g, h in zip(rows.c, rows.grad, rows.margins, strict=True):
+        i = int(np.argmax(np.abs(g)))
+        k = float(g[i])  # -(|w| / D_i) s
+        if k == 0.0:
+            continue  # at rest along the axis: no command changes the rate
+        limit = (-rate * float(h) - float(c) + abs(k) * float(alpha[i])) / k
+        if k < 0.0:  # s = +1 (a high face): u_i <= limit
+            hi[i] = min(hi[i], limit)
+        else:
+            lo[i] = max(lo[i], limit)
+    hi = np.maximum(hi, lo)
+    return np.asarray(np.clip(u, lo, hi), dtype=np.float64)
 
 
 def shared_avoidance_command(

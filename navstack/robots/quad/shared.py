@@ -85,6 +85,7 @@ from navstack.robots.quad.laws import (
     ReferenceSource,
     avoidance_command,
     bound_rows,
+    bounds_filter,
     lyapunov,
     shared_avoidance_command,
     slide_direction,
@@ -346,7 +347,7 @@ class QuadSharedController:
         self, p: Array, v: Array, t: float, reference: ReferenceSource, dt: float
     ) -> tuple[Array, Array, Array]:
         """(U_s, predicted position, predicted velocity) that the entry test checks."""
-        u_s = tracking_command(p, v, reference(t), self.alpha, self.u_max)
+        u_s = self._bounded(tracking_command(p, v, reference(t), self.alpha, self.u_max), p, v)
         u_c = self.velocity_cutoff(u_s, v, dt)
         p1, v1 = self._predict(p, v, u_c, dt + self.config.switch.latency)
         return u_s, p1, v1
@@ -487,7 +488,7 @@ class QuadSharedController:
         sw = self.config.switch
         p, v = position, velocity
         ref = reference(t)
-        u_s = tracking_command(p, v, ref, self.alpha, self.u_max)
+        u_s = self._bounded(tracking_command(p, v, ref, self.alpha, self.u_max), p, v)
         if sw.kind == "literal":
             worst = self._margin(p, v, candidates, 0.0)
             margin = worst.margin if worst is not None else math.inf
@@ -601,6 +602,15 @@ class QuadSharedController:
                 return u, QuadMemory(1, p_n.copy(), oid), info
             return u, QuadMemory(1, p_n.copy(), oid, slide, t), info
         return u, QuadMemory(0, slide=memory.slide, slide_time=memory.slide_time), info
+
+    def _bounded(self, u: Array, p: Array, v: Array) -> Array:
+        """The tracking command held to the bounds' rows (with the slide; unchanged
+        without, or where no face can bind): :func:`~navstack.robots.quad.laws.
+        bounds_filter`."""
+        rows = self._bound_rows(p, v)
+        if rows is None or not len(rows.c):
+            return u
+        return bounds_filter(u, rows, self.u_max, self.alpha, self.config.avoidance.rate)
 
     def _bound_rows(self, p: Array, v: Array) -> BoundRows | None:
         """The rows of the map's bounds that can bind (with the slide; None without)."""
