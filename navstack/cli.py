@@ -246,6 +246,13 @@ def build_parser() -> argparse.ArgumentParser:
         "blocked or it stops making progress (at most 5 times)",
     )
     run.add_argument(
+        "--no-slide",
+        action="store_true",
+        help="quad-rotor: the thesis's avoidance law alone; by default it also slides along a "
+        "wide obstacle met head-on and keeps the robot inside the map's bounds (both beyond "
+        "the thesis)",
+    )
+    run.add_argument(
         "--follow-speed",
         type=_positive,
         default=None,

@@ -21,6 +21,7 @@ layers: [shared, apf, cbf]
 params:
   follow: waypoints           # the study as committed: one plan, waypoint by waypoint
   replan: false
+  slide: false                # the thesis's avoidance: no slide, no bounds
   plant: translational
   disturbance: uniform
   unplanned: map

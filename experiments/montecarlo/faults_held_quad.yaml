@@ -16,6 +16,7 @@ planners: [none]
 params:
   follow: waypoints           # the study as committed: one plan, waypoint by waypoint
   replan: false
+  slide: false                # the thesis's avoidance: no slide, no bounds
   faults:
     choice:
       - {}

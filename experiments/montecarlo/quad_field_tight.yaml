@@ -16,6 +16,7 @@ planners: [none, rrt]
 params:
   follow: waypoints           # the study as committed: one plan, waypoint by waypoint
   replan: false
+  slide: false                # the thesis's avoidance: no slide, no bounds
   plant: translational
   disturbance: uniform
   unplanned: {placement: random, count: 3, radius: {uniform: [0.08, 0.2]}, margin: 0.3}

@@ -10,4 +10,5 @@ planners: [none, rrt]
 params:
   follow: waypoints           # the study as committed: one plan, waypoint by waypoint
   replan: false
+  slide: false                # the thesis's avoidance: no slide, no bounds
   unplanned: {placement: random, count: 2, radius: {uniform: [0.5, 1.0]}}

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import operator
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from navstack.errors import ConfigError
@@ -97,6 +97,13 @@ def _int(settings: dict[str, Scalar], key: str, default: int) -> int:
     return v
 
 
+def _bool(settings: dict[str, Scalar], key: str, default: bool) -> bool:
+    v = settings.get(key, default)
+    if not isinstance(v, bool):
+        raise ConfigError(f"setting {key!r} must be true or false, got {v!r}")
+    return v
+
+
 def _str(settings: dict[str, Scalar], key: str, default: str) -> str:
     v = settings.get(key, default)
     if not isinstance(v, str):
@@ -175,6 +182,7 @@ def run_quad_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
 
     ``planner: NAME`` plans over the static obstacles and flies the waypoints; the default
     ``none`` flies at the scenario's goal or follows its moving target, as in the thesis.
+    The avoidance is the thesis's (``slide: false`` unless a run sets it).
     """
     from navstack.mission import run_mission
     from navstack.planning import load_preset
@@ -190,6 +198,9 @@ def run_quad_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
     if "duration" in s:
         overrides["duration"] = _num(s, "duration", 40.0)
     map_spec, quad_run = scenario(_str(s, "scenario", spec.name), **overrides)
+    # the thesis's figures fly its avoidance law: no slide, no bounds (``slide: true`` adds them)
+    slide = _bool(s, "slide", False)
+    quad_run = replace(quad_run, avoidance=replace(quad_run.avoidance, slide=slide))
     if spec.map is not None:
         map_spec = load_map(spec.map)
     planner = _str(s, "planner", "none")

@@ -47,7 +47,7 @@ KIND_SETTINGS: dict[str, tuple[str, ...]] = {
         "follow",
     ),
     "teleop": ("law", "seed", "script", "duration"),
-    "quad": ("scenario", "plant", "seed", "duration", "preset", "planner", "follow"),
+    "quad": ("scenario", "plant", "seed", "duration", "preset", "planner", "follow", "slide"),
 }
 """Settings each experiment kind accepts (in ``defaults`` and in every run)."""
 

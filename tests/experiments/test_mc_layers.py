@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 
 from navstack.errors import ConfigError
 from navstack.experiments.backends import Backend
@@ -42,8 +43,9 @@ def test_specs_without_layers_keep_their_hashes() -> None:
     layer axis existed. Quad specs change hash with the avoidance command's settings, which
     change their results: the multi-obstacle command, then p_n's own hold
     (``QuadAvoidanceConfig.hold_pn``), with which their reports were re-run. The slide
-    (``QuadAvoidanceConfig.slide``, issue 14) is off by default and then stays out of the hash.
-    Committed specs that pin ``follow: waypoints`` and ``replan: false`` keep their hashes."""
+    (``QuadAvoidanceConfig.slide``, issue 14, on by default) stays out of the hash when off.
+    Committed specs that pin ``follow: waypoints``, ``replan: false`` and (quad-rotor)
+    ``slide: false`` keep their hashes."""
     # bug_trap_1000 was re-run with path following and replanning (its report has this hash)
     assert load_spec(MC / "bug_trap_1000.yaml").spec_hash == "8967987d9e7c46b9"
     assert load_spec(MC / "bug_trap_laws.yaml").spec_hash == "82f283b89e48018d"
@@ -52,6 +54,7 @@ def test_specs_without_layers_keep_their_hashes() -> None:
     assert load_spec(MC / "faults_unicycle.yaml").spec_hash == "6407aaa4978060b5"
     assert load_spec(MC / "compare_forest.yaml").spec_hash == "efe2b876fcccda89"
     assert load_spec(MC / "compare_quad_field.yaml").spec_hash == "ea33e86a05b26ccc"
+    assert load_spec(MC / "faults_quad.yaml").spec_hash == "a197ea0b7390adef"
     spec = load_spec(MC / "bug_trap_1000.yaml")
     assert {c.layer for c in spec.cells} == {"shared"}
     assert all("layer" not in c.params for c in spec.cells)
@@ -174,3 +177,17 @@ def test_one_command_runs_the_specs_and_writes_the_report(tmp_path: Path) -> Non
     assert main(args) == 0  # resumes: nothing left to run, the same report
     with ResultStore(db) as store:
         assert len(store.rows()) == 2
+
+
+def test_a_quad_spec_without_the_slide_pin_flies_the_slide_and_changes_hash() -> None:
+    """``slide: false`` (pinned in the committed quad studies) is the thesis's avoidance and
+    leaves the hash alone; without the pin the default (the slide, with the bounds) runs,
+    under another hash."""
+    doc = yaml.safe_load((MC / "quad_field_1000.yaml").read_text())
+    doc["scenarios"] = [str(ROOT / "maps" / "fig6_7.yaml")]
+    pinned = parse_spec(doc, "pinned.yaml")
+    assert all(c.context.run.avoidance.slide is False for c in pinned.cells)
+    del doc["params"]["slide"]
+    default = parse_spec(doc, "default.yaml")
+    assert all(c.context.run.avoidance.slide is True for c in default.cells)
+    assert default.spec_hash != pinned.spec_hash

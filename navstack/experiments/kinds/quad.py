@@ -71,7 +71,8 @@ _PARAMS: dict[str, str] = {
     "acceptance_radius": "waypoint acceptance radius, m (default 1; follow: waypoints)",
     "unplanned": "map, none, or {placement: random, count, radius, margin, gap, speed, heading}",
     "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (default none)",
-    "slide": "the avoidance's slide along a wide obstacle, beyond the thesis (default false)",
+    "slide": "slide along a wide obstacle and keep inside the bounds, beyond the thesis "
+    "(default true; false: the thesis's avoidance)",
 }
 
 

@@ -69,6 +69,8 @@ class QuadKind:
         for key in fields:
             if o.get(key) is not None:
                 changes["preset" if key == "quad_preset" else key] = o[key]
+        if o.get("no_slide"):  # the thesis's avoidance: no slide, no bounds
+            changes["avoidance"] = replace(run.avoidance, slide=False)
         if not o.get("no_plan", True) and run.target is not None:
             raise ConfigError(
                 f"{spec.source}: this scenario follows a moving target; run it with --no-plan"

@@ -264,12 +264,11 @@ class QuadAvoidanceConfig:
     slide : bool
         With ``kind="shared"``: add the tangential wish of the slide (beyond the thesis,
         module docstring) to the QP's objective, so that a wide obstacle met head-on is passed
-        along its surface; the barrier rows stay the constraints. False (the default): the
-        objective is U_n,max alone. Off by default because a 1,000-trial study of Fig 6.7's
-        field with three random spheres (``quad_field_1000``, flying at the goal) found one
-        entry inside the stated assumptions with it on, -3.05 mm (trial 406, seed_sim
-        994650892); without it the same study had none. Opt in to pass wide obstacles met
-        head-on.
+        along its surface, and hold the command (avoidance and tracking) to the map's bounds
+        (:func:`bound_rows`); the barrier rows stay the constraints, their points refined
+        near a surface (:func:`~navstack.robots.quad.shared.barrier_row_point`). True (the
+        default); False: the thesis's objective U_n,max alone, no bounds, the rows as the
+        committed studies ran them (they pin ``slide: false``).
     slide_speed : float or None
         Speed along the surface the slide's wish aims at, m/s (> 0); None: half the smallest
         component of the velocity cut-off (1 m/s without one).
@@ -286,7 +285,7 @@ class QuadAvoidanceConfig:
     kind: AvoidanceKind = "shared"
     rate: float = 2.0
     hold_pn: bool = True
-    slide: bool = False
+    slide: bool = True
     slide_speed: float | None = None
     slide_gain: float = 2.0
     slide_memory: float = 3.0

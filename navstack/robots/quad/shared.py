@@ -36,7 +36,10 @@ refined margin is below p_n's by more than :data:`TIE` takes over as p_n. With
 ``QuadAvoidanceConfig.slide`` (the default, beyond the thesis) that QP aims at U_n,max plus a
 slide along the surface instead of U_n,max alone, under the same rows, so that a wide obstacle
 met head-on is passed (:mod:`~navstack.robots.quad.laws`); the slide's side is kept in
-:class:`QuadMemory`. The command finally goes through the velocity cut-off of section 6.1
+:class:`QuadMemory`, the rows' points are refined near a surface (:func:`barrier_row_point`),
+and the map's bounds (``QuadControllerConfig.bounds``) add rows of their own, in avoidance
+and, as a per-axis clip of U_s, in tracking (the entry test predicts the clipped command).
+The command finally goes through the velocity cut-off of section 6.1
 (:meth:`QuadSharedController.velocity_cutoff`).
 
 Only obstacles that can matter are searched: a surface point can have ``d_k - d_m,k <= c``

@@ -22,7 +22,7 @@ MAPS = Path(__file__).resolve().parents[3] / "maps"
 def test_fig6_3_planned_and_flown_safely(seed: int) -> None:
     spec, run = scenario("fig6_3", seed=seed)
     # the thesis's configuration: one vertex at a time, its avoidance law without the slide
-    # (with the slide, seed 1 slides under a sphere and out through the map's floor)
+    # (with the slide, seed 1 slides under a sphere along the floor: the test below)
     run = replace(run, avoidance=replace(run.avoidance, slide=False))
     waypoints = SequencerConfig(follow="waypoints")
     mission = run_mission(spec, run, load_preset("rrt"), sequencer=waypoints)
