@@ -616,9 +616,11 @@ class QuadSharedController:
         return bounds_filter(u, rows, self.u_max, self.alpha, self.config.avoidance.rate)
 
     def _bound_rows(self, p: Array, v: Array) -> BoundRows | None:
-        """The rows of the map's bounds that can bind (with the slide; None without)."""
+        """The rows of the map's bounds that can bind (with the slide and the shared
+        avoidance command; None otherwise: ``kind="thesis"`` is (5.9) alone, as before)."""
         b = self.config.bounds
-        if b is None or not self.config.avoidance.slide:
+        av = self.config.avoidance
+        if b is None or not av.slide or av.kind != "shared":
             return None
         lo, hi = np.asarray(b[0], dtype=float), np.asarray(b[1], dtype=float)
         return bound_rows(p, v, lo, hi, self.u_max, self.alpha, self.config.avoidance.rate)
