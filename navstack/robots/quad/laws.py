@@ -65,13 +65,27 @@ fixed minimising point is the rate of the minimum over the surface, so it holds 
 it moves along the plate. The wish only chooses *which* command meeting the rows is flown;
 any command meeting them keeps every near obstacle's (5.2); the obstacles left out of the rows
 have ``g_k`` above ``R / κ``, where every command in the box meets their row (``|ġ_k| <= R``,
-the band of ``QuadSharedController._near``). Where no
-command meets them all the max-min branch is unchanged and ignores the wish. The slide is
-off where the rows are not a model of the truth: p_n's margin below zero ((5.2) has already
-failed: (5.9) alone pushes out), a moving p_n or moving near obstacle (the rows assume static
-points), a moving target (Fig 6.6: a side kept while the target circles to the other one
-left the quad 2 m behind it). Discrete time: the same as for the rows before (the entry test
-starts braking a tick early with a 2 cm margin); measured by the property tests.
+the band of ``QuadSharedController._near``). Where no command meets them all the max-min
+branch is unchanged and ignores the wish. Two conditions make "the rows" mean that
+(:func:`~navstack.robots.quad.shared.barrier_row_point`): the envelope theorem holds at the
+minimising point only, and a point searched to 1 cm a few millimetres from the surface gives a
+rate wrong by tens of mm/s, in either sign (``tests/regressions/quad_field_406.yaml``: the
+wish, which such a row let through, pushed the robot 3 mm into a wall it hovered beside while
+braking away from a sphere), so with the slide the rows' points are refined to a tenth of the
+distance; and inside a region the nearest point's fixed-point rate has the wrong sign, so
+there the row is the signed distance's. The slide is off where the rows are not a model of
+the truth: any row's margin below zero ((5.2) has already failed: (5.9) alone pushes out), a
+moving p_n or moving near obstacle (the rows assume static points), a moving target (Fig 6.6:
+a side kept while the target circles to the other one left the quad 2 m behind it).
+Discrete time: the same as for the rows before (the entry test starts braking a tick early
+with a 2 cm margin); measured by the property tests.
+
+The map's bounds (with the slide; beyond the thesis, which has no avoidance region for the
+walls of its flight space): the slide follows a surface wherever it leads, down through the
+floor under a sphere (Fig 6.3, seed 1) or out of the box beside a wall, and a run ends
+``out_of_bounds`` when the robot's centre leaves the bounds. Each face is one more row of the
+same QP (:func:`bound_rows`: the per-axis braking margin of the centre to the face, exact for
+an axis-aligned box and per-axis limits), so the command slides along a face instead.
 ``kind="thesis"`` never reaches this code: (5.9) alone, as before.
 """
 
@@ -250,12 +264,11 @@ class QuadAvoidanceConfig:
     slide : bool
         With ``kind="shared"``: add the tangential wish of the slide (beyond the thesis,
         module docstring) to the QP's objective, so that a wide obstacle met head-on is passed
-        along its surface; the barrier rows stay the constraints. False (the default): the
-        objective is U_n,max alone. Off by default because a 1,000-trial study of Fig 6.7's
-        field with three random spheres (``quad_field_1000``, flying at the goal) found one
-        entry inside the stated assumptions with it on, -3.05 mm (trial 406, seed_sim
-        994650892); without it the same study had none. Opt in to pass wide obstacles met
-        head-on.
+        along its surface, and hold the command (avoidance and tracking) to the map's bounds
+        (:func:`bound_rows`); the barrier rows stay the constraints, their points refined
+        near a surface (:func:`~navstack.robots.quad.shared.barrier_row_point`). True (the
+        default); False: the thesis's objective U_n,max alone, no bounds, the rows as the
+        committed studies ran them (they pin ``slide: false``).
     slide_speed : float or None
         Speed along the surface the slide's wish aims at, m/s (> 0); None: half the smallest
         component of the velocity cut-off (1 m/s without one).
@@ -272,7 +285,7 @@ class QuadAvoidanceConfig:
     kind: AvoidanceKind = "shared"
     rate: float = 2.0
     hold_pn: bool = True
-    slide: bool = False
+    slide: bool = True
     slide_speed: float | None = None
     slide_gain: float = 2.0
     slide_memory: float = 3.0
@@ -339,6 +352,109 @@ def margin_rate(
     return np.asarray(c, dtype=np.float64), grad
 
 
+@dataclass(frozen=True, slots=True)
+class BoundRows:
+    """Barrier rows of the map's bounds (:func:`bound_rows`): ``ḣ_j = c_j + G_j · (u - δ)``.
+
+    Attributes
+    ----------
+    c : ndarray, shape (m,)
+        m/s.
+    grad : ndarray, shape (m, 3)
+        s.
+    margins : ndarray, shape (m,)
+        ``h_j``, m.
+    """
+
+    c: Array
+    grad: Array
+    margins: Array
+
+
+def bound_rows(
+    position: Array,
+    velocity: Array,
+    low: Array,
+    high: Array,
+    u_max: Array,
+    alpha: Array,
+    rate: float,
+) -> BoundRows:
+    """The faces of the map's bounds whose barrier row can bind (beyond the thesis).
+
+    The run ends ``out_of_bounds`` when the robot's centre leaves the box ``low <= p <=
+    high``, so each face is a surface the centre may not cross (its "avoidance region" is
+    the outside of the box; r plays no part: a start r from the bounds, as in Fig 6.7,
+    starts with ``h = r``, not on the surface). The box is axis-aligned and the limits are
+    per axis, so braking to a face is one axis of the double integrator: for the face on
+    axis ``i`` on side ``s`` (+1 high, -1 low) at distance ``d`` with approach speed ``w =
+    s v_i``, braking with ``u_i,max`` against ``α_i`` stops the approach within
+    ``w² / (2 D_i)``, ``D_i = u_i,max - α_i``; the margin is
+
+        h = d - w |w| / (2 D_i)           (the axis's (5.2), moving away counting as credit)
+
+    and ``ḣ = -w - (|w| / D_i) s (u_i - δ_i)``; full braking gives ``ḣ >= 0``. A face is
+    returned only when ``h <= R_i / κ + 5 cm``, ``R_i = |v_i| (1 + (u_i,max + α_i) / D_i)``
+    bounding ``|ḣ|`` over every command in the box: farther faces meet their row
+    ``ḣ >= -κ h`` whatever the command.
+
+    Parameters
+    ----------
+    position, velocity : ndarray, shape (3,)
+        Robot state, m and m/s.
+    low, high : ndarray, shape (3,)
+        The map's bounds, m.
+    u_max, alpha : ndarray, shape (3,)
+        Limits and disturbance bounds, m/s².
+    rate : float
+        κ, 1/s.
+    """
+    cs: list[float] = []
+    grads: list[Array] = []
+    hs: list[float] = []
+    for i in range(3):
+        decel = max(float(u_max[i] - alpha[i]), 1e-9)
+        vi = float(velocity[i])
+        reach = abs(vi) * (1.0 + float(u_max[i] + alpha[i]) / decel) / rate + 0.05
+        for side, d in ((1.0, float(high[i] - position[i])), (-1.0, float(position[i] - low[i]))):
+            w = side * vi
+            h = d - w * abs(w) / (2.0 * decel)
+            if h > reach:
+                continue
+            g = np.zeros(3)
+            g[i] = -abs(w) / decel * side
+            cs.append(-w)
+            grads.append(g)
+            hs.append(h)
+    if not cs:
+        return BoundRows(np.zeros(0), np.zeros((0, 3)), np.zeros(0))
+    return BoundRows(np.array(cs), np.stack(grads), np.array(hs))
+
+
+def bounds_filter(u: Array, rows: BoundRows, u_max: Array, alpha: Array, rate: float) -> Array:
+    """``u`` held to the bounds' rows ``ḣ_j >= -κ h_j`` under every δ, m/s², shape (3,).
+
+    Each row constrains one axis (:func:`bound_rows`), so the closest command in the box that
+    meets them is ``u`` clipped per axis: a face on side ``s`` of axis ``i`` approached at
+    ``w > 0`` allows ``s u_i <= (D_i / w) (κ h - w) - α_i``. With faces on both sides
+    binding at once (a box narrower than two braking distances) the lower limit wins.
+    """
+    lo = -np.asarray(u_max, dtype=float)
+    hi = np.asarray(u_max, dtype=float).copy()
+    for c, g, h in zip(rows.c, rows.grad, rows.margins, strict=True):
+        i = int(np.argmax(np.abs(g)))
+        k = float(g[i])  # -(|w| / D_i) s
+        if k == 0.0:
+            continue  # at rest along the axis: no command changes the rate
+        limit = (-rate * float(h) - float(c) + abs(k) * float(alpha[i])) / k
+        if k < 0.0:  # s = +1 (a high face): u_i <= limit
+            hi[i] = min(hi[i], limit)
+        else:
+            lo[i] = max(lo[i], limit)
+    hi = np.maximum(hi, lo)
+    return np.asarray(np.clip(u, lo, hi), dtype=np.float64)
+
+
 def shared_avoidance_command(
     position: Array,
     velocity: Array,
@@ -351,6 +467,7 @@ def shared_avoidance_command(
     rate: float,
     hold_pn: bool = True,
     wish: Array | None = None,
+    bounds: BoundRows | None = None,
 ) -> tuple[Array, str]:
     """The avoidance command with obstacles near their thresholds (module docstring).
 
@@ -377,6 +494,9 @@ def shared_avoidance_command(
         What the objective aims at instead of ``u_n``, m/s²: ``U_n,max`` plus the slide's
         tangential wish (:func:`slide_wish`). The rows are the same; only the objective moves.
         None: ``u_n`` (the command without the slide).
+    bounds : BoundRows, optional
+        Rows of the map's bounds (:func:`bound_rows`), held to ``ḣ_j >= -κ h_j`` like the
+        obstacles' rows; None: no bounds.
 
     Returns
     -------
@@ -401,6 +521,10 @@ def shared_avoidance_command(
     if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
         floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
     need = floor - c + worst_delta  # rows: grad_k · u >= need_k
+    if bounds is not None and len(bounds.c):
+        b_delta = np.abs(bounds.grad) @ np.asarray(alpha, dtype=float)
+        need = np.concatenate([need, -rate * bounds.margins - bounds.c + b_delta])
+        grad = np.vstack([grad, bounds.grad])
     if wish is None:
         target = u_n
         if np.all(grad @ u_n >= need - 1e-12):
