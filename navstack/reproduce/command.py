@@ -10,8 +10,8 @@ from typing import Any
 from navstack.errors import UnknownNameError
 from navstack.outpaths import check_folder, path_arg
 from navstack.registry import unknown_name_message
-from navstack.reproduce.report import write_experiment
-from navstack.reproduce.runner import RunOutcome, run_experiment
+from navstack.reproduce.report import write_experiment, write_index
+from navstack.reproduce.runner import ExperimentResult, RunOutcome, run_experiment
 from navstack.reproduce.spec import ExperimentSpec, load_experiment
 from navstack.text import printable
 
@@ -84,6 +84,7 @@ def run(args: argparse.Namespace) -> int:
     specs = [find_experiment(n) for n in names]  # every name checked before anything runs
     check_folder(args.out, "--out")
     failed: list[str] = []
+    results: list[ExperimentResult] = []
     for spec in specs:
         print(
             f"experiment {printable(spec.name)} (Fig {printable(spec.figure)}): "
@@ -104,8 +105,13 @@ def run(args: argparse.Namespace) -> int:
         folder = args.out / spec.name
         files = write_experiment(folder, result, figures=not args.no_figures)
         print(f"  wrote {len(files)} files to {folder}/")
+        results.append(result)
         if not result.all_hold:
             failed.append(spec.name)
+    held = sum(c.holds for r in results for c in r.claims)
+    total = sum(len(r.claims) for r in results)
+    index = write_index(args.out, results)
+    print(f"{held}/{total} claims hold in {len(results)} experiment(s); index: {index[0]}")
     if failed:
         print(f"claims failed in: {', '.join(failed)}", file=sys.stderr)
         return EXIT_CLAIM_FAILED

@@ -9,6 +9,7 @@ outputs (figures, ticks, metrics).
 from __future__ import annotations
 
 import csv
+import html
 import json
 import math
 import re
@@ -189,3 +190,52 @@ def _markdown(
                 rel = f.relative_to(out).as_posix()
                 lines.append(f"![{label}: {f.stem}]({rel})")
     return "\n".join(lines) + "\n"
+
+
+def write_index(out: Path, results: list[ExperimentResult]) -> list[Path]:
+    """Write ``index.md`` and ``index.html`` in ``out``: one line per experiment (figure, title,
+    claims that hold of those checked), linking its ``report.md``.
+
+    Returns
+    -------
+    list of Path
+        The two files.
+    """
+    out.mkdir(parents=True, exist_ok=True)
+    held = sum(c.holds for r in results for c in r.claims)
+    total = sum(len(r.claims) for r in results)
+    md = [
+        "# Thesis experiments",
+        "",
+        f"{held}/{total} claims hold in {len(results)} experiments.",
+        "",
+        "| experiment | figure | title | claims |",
+        "|---|---|---|---|",
+    ]
+    rows_html = []
+    for r in results:
+        s = r.spec
+        n_ok = sum(c.holds for c in r.claims)
+        mark = "" if r.all_hold else " (FAILED)"
+        md.append(
+            f"| [{s.name}]({s.name}/report.md) | {s.figure} | {s.title} | "
+            f"{n_ok}/{len(r.claims)}{mark} |"
+        )
+        rows_html.append(
+            f'<tr><td><a href="{html.escape(s.name)}/report.md">{html.escape(s.name)}</a></td>'
+            f"<td>{html.escape(s.figure)}</td><td>{html.escape(s.title)}</td>"
+            f"<td>{n_ok}/{len(r.claims)}{html.escape(mark)}</td></tr>"
+        )
+    p_md = out / "index.md"
+    p_md.write_text("\n".join(md) + "\n")
+    page = (
+        '<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>Thesis experiments</title>'
+        "</head><body>\n<h1>Thesis experiments</h1>\n"
+        f"<p>{held}/{total} claims hold in {len(results)} experiments.</p>\n"
+        "<table><tr><th>experiment</th><th>figure</th><th>title</th><th>claims</th></tr>\n"
+        + "\n".join(rows_html)
+        + "\n</table>\n</body></html>\n"
+    )
+    p_html = out / "index.html"
+    p_html.write_text(page)
+    return [p_md, p_html]

@@ -115,7 +115,12 @@ def test_cli_exit_codes_for_a_failed_claim_and_an_unknown_name(
     assert main(["experiment", str(path), "--out", str(out), "--no-figures"]) == 8
     text = capsys.readouterr()
     assert "FAIL switches" in text.out and "claims failed in: wrong" in text.err
+    assert "0/1 claims hold in 1 experiment(s)" in text.out
     assert (out / "wrong" / "report.md").read_text().count("❌") == 1
+    index = (out / "index.md").read_text()
+    assert "0/1 claims hold in 1 experiments." in index
+    assert "| [wrong](wrong/report.md) |" in index and "0/1 (FAILED)" in index
+    assert '<a href="wrong/report.md">wrong</a>' in (out / "index.html").read_text()
     assert main(["experiment", "fig3_6"]) == 2
     err = capsys.readouterr().err
     assert "did you mean" in err and "'fig3_5'" in err
