@@ -31,9 +31,12 @@ import shapely
 from numpy.typing import NDArray
 from shapely.geometry import Point as ShapelyPoint
 
+from navstack.kernels.batch import within_range
 from navstack.world.checks import check_number, check_point, check_world
 from navstack.world.convex import Ring, convex_pieces
 from navstack.world.motion import Motion
+from navstack.world.neighbours import DEFAULT_SKIN, NeighbourList
+from navstack.world.piece_table import build_piece_table
 from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere
 from navstack.world.spec import MapSpec
 
@@ -298,6 +301,16 @@ class World:
                 self._by_geom[id(geom)] = piece
         self._has_polygons = any(p.ring is not None for p in self._pieces)
         self._moving = [p for p in self._pieces if p.base is not None]
+        self._moving_rows = [i for i, p in enumerate(self._pieces) if p.base is not None]
+        self._table = build_piece_table([(p.obstacle, p.ring) for p in self._pieces], dim)
+        n = len(self._pieces)
+        self._q = np.zeros(3)
+        self._out_d = np.zeros(max(n, 1))
+        self._out_pt = np.zeros((max(n, 1), 3))
+        self._out_row = np.zeros(max(n, 1), dtype=np.int64)
+        self._row: dict[int, int] = {id(p.geom): i for i, p in enumerate(self._pieces)}
+        self.neighbours = NeighbourList(self._broad, n, self.max_speed, DEFAULT_SKIN)
+        """The neighbour list :meth:`within` draws its candidate pieces from."""
         # mgr.update() refits every object (~2.5 us at 10 objects, ~22 us at 1000), one
         # update(obj) costs ~2 us: refit the whole tree only when few objects are static
         self._bulk_update = len(self._moving) > 1 and 8 * len(self._moving) >= len(self._pieces)
@@ -312,6 +325,7 @@ class World:
         self._query = fcl.CollisionObject(fcl.Sphere(_QUERY_RADIUS))
         self._dist_req = fcl.DistanceRequest(enable_nearest_points=True)
         self._probes: dict[float, fcl.CollisionObject] = {}
+        self._id_req = fcl.DistanceRequest()
 
     # -- construction -------------------------------------------------------------------------
 
@@ -384,10 +398,12 @@ class World:
                 moved.add(oid)
         if not moved:
             return
-        for pc in self._moving:
+        table_offset = self._table.offset
+        for row, pc in zip(self._moving_rows, self._moving, strict=True):
             if pc.obstacle.id not in moved:
                 continue
             off = self._offset[pc.obstacle.id]
+            table_offset[row, : self.dim] = off
             b = pc.base
             assert b is not None
             z = b[2] + off[2] if self.dim == 3 else b[2]
@@ -514,8 +530,12 @@ class World:
     def within(self, p: Sequence[float], distance: float) -> list[Clearance]:
         """Every obstacle piece whose surface is at most ``distance`` from ``p``.
 
-        Broad phase: the manager's AABB tree against a sphere of radius ``distance``; narrow
-        phase: one exact distance per candidate piece.
+        Candidates: the neighbour list (:attr:`neighbours`), refreshed by the FCL broad
+        phase (:meth:`broad_phase`) only when the robot or the moving obstacles may have used
+        up its skin; exact values: the compiled kernel
+        (:func:`navstack.kernels.batch.distances`) on the piece table, which agrees with FCL's
+        narrow phase to ~1e-12 m outside the pieces and with :func:`signed_distance` inside
+        (a polygon piece inside: its polygon's exterior).
 
         Parameters
         ----------
@@ -528,15 +548,51 @@ class World:
         -------
         list of Clearance
             One entry per convex piece in range (a split polygon can give several), sorted by
-            distance.
+            distance (ties in the broad phase's order).
         """
         if not self._pieces:
             return []
-        probe = self._probes.get(distance)
-        if probe is None:  # one probe per range, reused: building FCL objects costs microseconds
-            probe = fcl.CollisionObject(fcl.Sphere(max(distance, _QUERY_RADIUS)))
-            self._probes[distance] = probe
-        self._place(probe, p)
+        idx, n = self.neighbours.candidates(p, distance, self.time)
+        q = self._q
+        q[0] = p[0]
+        q[1] = p[1]
+        q[2] = p[2] if self.dim == 3 else 0.0
+        tb = self._table
+        m = within_range(
+            q, distance, idx, n, tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
+            self._out_d, self._out_pt, self._out_row,
+        )  # fmt: skip
+        if m == 0:
+            return []
+        ds = self._out_d[:m].tolist()
+        pts = self._out_pt[:m, : self.dim].tolist()
+        rows = self._out_row[:m].tolist()
+        pieces = self._pieces
+        return [
+            Clearance(d, tuple(pt), pieces[i].obstacle.id, pieces[i].piece)
+            for d, pt, i in zip(ds, pts, rows, strict=True)
+        ]
+
+    def broad_phase(self, p: Sequence[float], distance: float) -> list[Clearance]:
+        """:meth:`within` without the neighbour list or the kernel: the FCL broad phase (the
+        manager's AABB tree against a sphere of radius ``distance``) and one ``fcl.distance``
+        per candidate, the reference the cached path is tested against.
+
+        Parameters
+        ----------
+        p : sequence of float, shape (dim,)
+            Query point, m.
+        distance : float
+            Range, m (>= 0).
+
+        Returns
+        -------
+        list of Clearance
+            As :meth:`within`.
+        """
+        if not self._pieces:
+            return []
+        probe = self._probe(p, distance)
         self._place(self._query, p)
         found: list[Clearance] = []
         req = self._dist_req
@@ -554,6 +610,41 @@ class World:
         self._manager.collide(probe, data, callback)
         found.sort(key=lambda c: c.distance)
         return found
+
+    def _probe(self, p: Sequence[float], distance: float) -> fcl.CollisionObject:
+        """The broad phase's probe sphere of radius ``distance`` (m), placed at ``p`` (m)."""
+        probe = self._probes.get(distance)
+        if probe is None:  # one probe per radius, reused: building FCL objects costs microseconds
+            probe = fcl.CollisionObject(fcl.Sphere(max(distance, _QUERY_RADIUS)))
+            self._probes[distance] = probe
+        self._place(probe, p)
+        return probe
+
+    def _broad(self, p: Sequence[float], distance: float) -> list[int]:
+        """Rows of the pieces whose bounding box meets the ball of ``distance`` (m) about
+        ``p`` (m), in the FCL manager's order.
+
+        A collision callback is handed fresh wrappers of FCL's objects, so each candidate is
+        named by one cheap ``fcl.distance`` (its result holds the geometry itself).
+        """
+        if not self._pieces:
+            return []
+        probe = self._probe(p, distance)
+        self._place(self._query, p)
+        rows: list[int] = []
+        row = self._row
+        req = self._id_req
+        query = self._query
+
+        def callback(o1: fcl.CollisionObject, o2: fcl.CollisionObject, _: object) -> bool:
+            res = fcl.DistanceResult()
+            fcl.distance(o1, query, req, res)
+            rows.append(row[id(res.o1)])
+            return False
+
+        data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
+        self._manager.collide(probe, data, callback)
+        return rows
 
     def is_valid(self, p: Sequence[float], radius: float = 0.0) -> bool:
         """Whether a ball of ``radius`` (m) at ``p`` (m) is in bounds and touches no obstacle."""

@@ -1,0 +1,108 @@
+"""Distances from one point to a list of candidate pieces of a piece table (compiled)."""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+from navstack.kernels.distance import box_2d, box_3d, circle_2d, ring_2d, sphere_3d
+from navstack.kernels.pieces import BOX_2D, BOX_3D, CIRCLE_2D, RING_2D, SPHERE_3D
+
+
+@numba.njit(cache=True)
+def piece_distance(
+    q: NDArray[np.float64],
+    i: int,
+    kind: NDArray[np.int64],
+    param: NDArray[np.float64],
+    ring: NDArray[np.int64],
+    verts: NDArray[np.float64],
+    offset: NDArray[np.float64],
+) -> tuple[float, float, float, float]:
+    """Signed distance from ``q`` (shape (3,), m; z ignored in 2-D) to piece ``i`` where it
+    stands (its map position plus ``offset[i]``) and the nearest surface point, m."""
+    qx, qy, qz = q[0] - offset[i, 0], q[1] - offset[i, 1], q[2] - offset[i, 2]
+    k = kind[i]
+    p = param[i]
+    if k == CIRCLE_2D:
+        d, x, y, z = circle_2d(qx, qy, p[0], p[1], p[2])
+    elif k == BOX_2D:
+        d, x, y, z = box_2d(qx, qy, p[0], p[1], p[2], p[3], p[4], p[5])
+    elif k == RING_2D:
+        d, x, y, z = ring_2d(qx, qy, verts, ring[i])
+    elif k == SPHERE_3D:
+        d, x, y, z = sphere_3d(qx, qy, qz, p[0], p[1], p[2], p[3])
+    elif k == BOX_3D:
+        d, x, y, z = box_3d(qx, qy, qz, p)
+    else:
+        d, x, y, z = np.nan, np.nan, np.nan, np.nan
+    return d, x + offset[i, 0], y + offset[i, 1], z + offset[i, 2]
+
+
+@numba.njit(cache=True)
+def distances(
+    q: NDArray[np.float64],
+    idx: NDArray[np.int64],
+    n: int,
+    kind: NDArray[np.int64],
+    param: NDArray[np.float64],
+    ring: NDArray[np.int64],
+    verts: NDArray[np.float64],
+    offset: NDArray[np.float64],
+    out_d: NDArray[np.float64],
+    out_pt: NDArray[np.float64],
+) -> None:
+    """Fill ``out_d[:n]`` (m) and ``out_pt[:n]`` (shape (n, 3), m) with the signed distance
+    from ``q`` (shape (3,), m) to each piece ``idx[:n]`` and its nearest surface point
+    (:func:`piece_distance`). An unknown kind code gives NaN."""
+    for j in range(n):
+        d, x, y, z = piece_distance(q, idx[j], kind, param, ring, verts, offset)
+        out_d[j] = d
+        out_pt[j, 0] = x
+        out_pt[j, 1] = y
+        out_pt[j, 2] = z
+
+
+@numba.njit(cache=True)
+def within_range(
+    q: NDArray[np.float64],
+    radius: float,
+    idx: NDArray[np.int64],
+    n: int,
+    kind: NDArray[np.int64],
+    param: NDArray[np.float64],
+    ring: NDArray[np.int64],
+    verts: NDArray[np.float64],
+    offset: NDArray[np.float64],
+    out_d: NDArray[np.float64],
+    out_pt: NDArray[np.float64],
+    out_row: NDArray[np.int64],
+) -> int:
+    """The candidates ``idx[:n]`` whose signed distance from ``q`` (shape (3,), m) is at most
+    ``radius`` (m), nearest first (a stable sort: ties keep the order of ``idx``).
+
+    Returns their number ``m`` and fills ``out_d[:m]`` (m), ``out_pt[:m]`` (shape (m, 3), m)
+    and ``out_row[:m]`` (piece rows) (:func:`piece_distance`).
+    """
+    m = 0
+    for j in range(n):
+        i = idx[j]
+        d, x, y, z = piece_distance(q, i, kind, param, ring, verts, offset)
+        if not d <= radius:
+            continue
+        k = m  # insertion: after every entry not farther than d
+        while k > 0 and out_d[k - 1] > d:
+            out_d[k] = out_d[k - 1]
+            out_pt[k, 0], out_pt[k, 1], out_pt[k, 2] = (
+                out_pt[k - 1, 0],
+                out_pt[k - 1, 1],
+                out_pt[k - 1, 2],
+            )
+            out_row[k] = out_row[k - 1]
+            k -= 1
+        out_d[k] = d
+        out_pt[k, 0], out_pt[k, 1], out_pt[k, 2] = x, y, z
+        out_row[k] = i
+        m += 1
+    return m
