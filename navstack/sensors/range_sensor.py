@@ -1,4 +1,5 @@
-"""Omnidirectional range sensor over FCL distance queries."""
+"""Omnidirectional range sensor over the world's range query (``World.within``: FCL's broad
+phase behind a neighbour list, exact distances from the compiled kernels)."""
 
 from __future__ import annotations
 
@@ -78,7 +79,7 @@ class RangeSensorConfig:
 
 
 class RangeSensor:
-    """Detects every obstacle piece within range through FCL distance queries.
+    """Detects every obstacle piece within range through ``World.within``.
 
     Parameters
     ----------

@@ -17,6 +17,12 @@ Contract
 - Distances are exact to ~1e-12 m for every supported shape outside obstacles (FCL's
   Box/Cylinder/Sphere/mesh distance paths; no GJK on convex hulls). Inside an obstacle the
   signed distance and the nearest surface point are computed analytically from the shape.
+- Sensing (:meth:`World.within`) takes its candidates from a neighbour list
+  (:mod:`navstack.world.neighbours`, refreshed by the FCL broad phase) and their exact values
+  from the compiled kernels (:mod:`navstack.kernels`) on the world's piece table
+  (:mod:`navstack.world.piece_table`), moving pieces at their current offsets.
+  :meth:`World.broad_phase` is the same query uncached and in FCL, its reference; every other
+  query (clearance, validity, segments) is FCL's.
 """
 
 from __future__ import annotations

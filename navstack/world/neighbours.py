@@ -27,14 +27,15 @@ from numpy.typing import NDArray
 DEFAULT_SKIN = 0.5
 """Skin of the neighbour list, m.
 
-The trade: a refresh (one FCL broad phase with a Python callback per candidate, ~20-60 us)
-happens about every ``skin / ((v_robot + v_max) dt)`` ticks, and every tick evaluates the
-candidates within ``range + skin`` instead of ``range`` (about 30-60 ns each in the kernel). At
-0.5 m a unicycle at 0.3 m/s and 100 Hz refreshes every ~160 ticks (every ~60 among obstacles
-moving at 0.5 m/s) and a 3 m sensor's area of candidates grows by 36 %: the broad phase falls
-to well under 1 us per tick while the extra candidates cost tens of nanoseconds. A larger skin
-buys little more (the refresh is already amortised) for quadratically (cubically in 3-D) more
-candidates."""
+The trade: a refresh (one FCL broad phase with a Python callback per candidate, ~10-20 us)
+happens about every ``skin / (v_robot + v_max) / dt`` ticks, and every tick evaluates the
+candidates within ``range + skin`` instead of ``range`` (tens of nanoseconds each in the
+kernel). Measured on the seed-0 Bug Trap mission (13,863 ticks, 3 m range): skins of 0.05,
+0.25, 0.5, 1 and 2 m refresh 1328, 276, 138, 69 and 35 times, with 0.79, 0.84, 0.91, 1.06 and
+1.47 candidates per tick; on moving_field (obstacles up to 0.5 m/s) 0.5 m refreshes once per
+50 ticks. From 0.25 m on the refreshes cost well under 1 us per tick and the query's Python
+wrapper dominates; 0.5 m keeps a margin for faster robots (the quad-rotor) at 15 % more
+candidates than the smallest skin."""
 
 SLACK = 1e-6
 """Margin kept inside the probe, m: covers rounding in the broad phase's bounding boxes."""

@@ -2,7 +2,8 @@
 
 :class:`QuadObstacleSensor` holds the avoidance region of every obstacle of a 3-D world and,
 for a robot position and a horizon, returns the regions of the obstacles whose surface lies
-within the horizon (FCL broad phase, exact narrow phase; ``World.within``) with their
+within the horizon (``World.within``: FCL's broad phase behind a neighbour list, exact
+distances from the compiled kernels) with their
 clearance (and, for a moving obstacle, its exact velocity and its region where it stands at
 the world's current time). The horizon is rounded up to a ladder of ``step`` metres so the
 world reuses a few probe objects instead of building one per tick.
@@ -57,7 +58,7 @@ class Candidate:
     region : Region
         Its avoidance region (the obstacle grown by r).
     clearance : float
-        Distance from ``origin`` to the obstacle surface, m (FCL).
+        Distance from ``origin`` to the obstacle surface, m (``World.within``).
     origin : ndarray, shape (3,)
         Where the robot was when sensed, m (bounds at other points use
         ``clearance - ||q - origin||``).
