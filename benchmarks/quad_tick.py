@@ -2,10 +2,12 @@
 
 For each obstacle count N a 3-D field of N obstacles (spheres and rotated boxes, seeded) is
 laid between (0, 0, 5) and (60, 60, 5); the translational model flies it under the chapter-5
-shared controller (preset ``thesis_sim``, 100 Hz). Reported per N (best of ``--repeats``):
+shared controller (preset ``thesis_sim``, 100 Hz). Reported per N:
 
-- closed-loop cost per tick and its split: sense (FCL range query), control (switch, p_n
-  search, laws), integrate, and the rest (recording, clearance query for the metrics);
+- closed-loop CPU per tick (median of ``--repeats``) and its split, timed inside one more
+  closed loop so the parts add up: sense (``QuadObstacleSensor.sense`` and ``set_time``),
+  control (the rest of ``QuadLoop.tick``: sensing ball, switch, p_n search, laws), the
+  clearance query for the metrics, record, integrate, and the rest (goal, exit checks);
 - ticks near an obstacle (at least one candidate searched) and ticks in avoidance;
 - one FCL broad-phase distance query (``World.clearance``) at the visited positions, and the
   ratio tick / query, so the figures compare across machines;
@@ -14,7 +16,8 @@ shared controller (preset ``thesis_sim``, 100 Hz). Reported per N (best of ``--r
   along the surface, ``QuadAvoidanceConfig.slide``), without the slide (the controller before
   issue 14), and with neither, and the ratios to the last.
 
-Target: at most 100 us per tick at 100 obstacles (report what you measure).
+Target: at most 100 us CPU per tick at 100 obstacles (issue 15), printed with whether it
+was met.
 
 Usage::
 
@@ -25,13 +28,16 @@ from __future__ import annotations
 
 import argparse
 import math
+import statistics
 import time
 from dataclasses import replace
 
 import numpy as np
+from cpu_timing import per_call, timed
 
 from navstack.robots.quad.laws import QuadAvoidanceConfig, StaticGoal
-from navstack.robots.quad.loop import QuadSimConfig, TranslationalPlant, simulate_quad
+from navstack.robots.quad.loop import QuadLoop, QuadSimConfig, TranslationalPlant, simulate_quad
+from navstack.robots.quad.result import QuadResult
 from navstack.robots.quad.scenario import QuadRunSpec, build_quad_controller
 from navstack.robots.quad.sensing import QuadObstacleSensor
 from navstack.robots.quad.translational import InputDisturbance, TranslationalModel
@@ -41,6 +47,8 @@ from navstack.world.spec import MapSpec
 
 START = (0.0, 0.0, 5.0)
 GOAL = (60.0, 60.0, 5.0)
+TICK_TARGET_US = 100.0
+"""Closed-loop tick target at 100 obstacles, us (issue 15)."""
 
 
 def field(n: int, seed: int = 0) -> MapSpec:
@@ -83,51 +91,60 @@ def field(n: int, seed: int = 0) -> MapSpec:
     )
 
 
+def closed_loop(spec: MapSpec, run: QuadRunSpec, world: World) -> tuple[QuadResult, float]:
+    """One closed-loop flight of the field: its result and CPU time, s."""
+    model = TranslationalModel(run.model)
+    t0 = time.process_time()
+    res = simulate_quad(
+        sensor=QuadObstacleSensor(world, spec.robot_radius),
+        controller=build_quad_controller(spec, run),
+        goal=GOAL,
+        start=np.asarray(START),
+        plant=TranslationalPlant(model),
+        disturbance=InputDisturbance(alpha=run.model.alpha),
+        rng=np.random.default_rng(0),
+        config=QuadSimConfig(dt=run.dt, duration=run.duration),
+    )
+    return res, time.process_time() - t0
+
+
 def measure(n: int, repeats: int) -> None:
     spec = field(n)
     run = QuadRunSpec(preset="thesis_sim", duration=60.0)
     world = World.from_map(spec, include_unplanned=True)
-    model = TranslationalModel(run.model)
-    cfg = QuadSimConfig(dt=run.dt, duration=run.duration)
-    best = math.inf
+    costs = []
     res = None
     for _ in range(repeats):
-        t0 = time.perf_counter()
-        res = simulate_quad(
-            sensor=QuadObstacleSensor(world, spec.robot_radius),
-            controller=build_quad_controller(spec, run),
-            goal=GOAL,
-            start=np.asarray(START),
-            plant=TranslationalPlant(model),
-            disturbance=InputDisturbance(alpha=run.model.alpha),
-            rng=np.random.default_rng(0),
-            config=cfg,
-        )
-        best = min(best, (time.perf_counter() - t0) / res.ticks)
+        res, cpu = closed_loop(spec, run, world)
+        costs.append(cpu / res.ticks)
     assert res is not None
+    tick = statistics.median(costs)
 
-    # split of a tick, replaying the recorded states
+    # split of a tick, timed inside one more closed loop so that the parts add up
+    spent: dict[str, float] = {}
+    with (
+        timed(QuadObstacleSensor, "sense", spent),
+        timed(QuadObstacleSensor, "set_time", spent),
+        timed(QuadObstacleSensor, "clearance", spent),
+        timed(QuadLoop, "tick", spent),
+        timed(QuadLoop, "record", spent),
+        timed(QuadLoop, "advance", spent),
+    ):
+        res_t, total = closed_loop(spec, run, world)
+    ticks = res_t.ticks
+    sense = spent["sense"] + spent["set_time"]
+    parts = {
+        "sense": sense,
+        "control": spent["tick"] - sense - spent["clearance"],
+        "clearance query": spent["clearance"],
+        "record": spent["record"],
+        "integrate": spent["advance"],
+    }
+    parts["rest"] = total - sum(parts.values())
+
+    # the control step on avoidance ticks, replaying the recorded states
     sensor = QuadObstacleSensor(world, spec.robot_radius)
-    ctl = build_quad_controller(spec, run)
     goal = StaticGoal(GOAL)
-    mem = ctl.initial_memory()
-    t_sense = t_ctl = t_int = 0.0
-    near = 0
-    deltas = InputDisturbance(alpha=run.model.alpha).sample(np.random.default_rng(0), res.ticks)
-    for k in range(res.ticks):
-        p, v = res.position[k], res.velocity[k]
-        t0 = time.perf_counter()
-        centre, reach = ctl.sensing_ball(p, v, k * run.dt, goal, run.dt, mem)
-        cands = sensor.sense(centre, reach)
-        t1 = time.perf_counter()
-        u, mem, _ = ctl.step(p, v, k * run.dt, goal, cands, run.dt, mem)
-        t2 = time.perf_counter()
-        model.step(model.initial(p), u, run.dt, deltas[k])
-        t3 = time.perf_counter()
-        near += bool(cands)
-        t_sense += t1 - t0
-        t_ctl += t2 - t1
-        t_int += t3 - t2
     variants = {
         "default (hold + slide)": QuadAvoidanceConfig(),
         "hold, no slide": QuadAvoidanceConfig(slide=False),
@@ -137,47 +154,51 @@ def measure(n: int, repeats: int) -> None:
     for name, avoidance in variants.items():
         r2 = replace(run, avoidance=avoidance)
         c2 = build_quad_controller(spec, r2)
-        spent, count = math.inf, 0
+        rounds = []
+        count = 0
         for _ in range(repeats):
-            m2, total, count = c2.initial_memory(), 0.0, 0
+            m2, total_ctl, count, near = c2.initial_memory(), 0.0, 0, 0
             for k in range(res.ticks):
                 p, v = res.position[k], res.velocity[k]
                 centre, reach = c2.sensing_ball(p, v, k * run.dt, goal, run.dt, m2)
                 cands = sensor.sense(centre, reach)
-                t0 = time.perf_counter()
+                near += bool(cands)
+                t0 = time.process_time()
                 _, m2, info = c2.step(p, v, k * run.dt, goal, cands, run.dt, m2)
                 if info.zeta == 1:
-                    total += time.perf_counter() - t0
+                    total_ctl += time.process_time() - t0
                     count += 1
-            spent = min(spent, total / max(count, 1))
-        held[name] = (spent, count)
-    q_best = math.inf
+            rounds.append(total_ctl / max(count, 1))
+        held[name] = (statistics.median(rounds), count)
     pts = [tuple(float(x) for x in row) for row in res.position]
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        for q in pts:
-            world.clearance(q)
-        q_best = min(q_best, (time.perf_counter() - t0) / len(pts))
+    query = per_call(lambda k: world.clearance(pts[k]), len(pts), repeats)
     m = res.metrics()
-    ticks = res.ticks
-    rest = best - (t_sense + t_ctl + t_int) / ticks
     print(
-        f"N = {n:3d}: {m.status}, {ticks} ticks, min clearance - r {m.min_clearance_minus_r:+.3f}"
-        f" m, {m.switches} switches; {near / ticks:.0%} of ticks near an obstacle,"
-        f" {float(np.mean(res.zeta)):.0%} in avoidance"
+        f"N = {n:3d}: {m.status}, {res.ticks} ticks, min clearance - r "
+        f"{m.min_clearance_minus_r:+.3f} m, {m.switches} switches; {near / res.ticks:.0%} of "
+        f"ticks near an obstacle, {float(np.mean(res.zeta)):.0%} in avoidance"
+    )
+    verdict = ""
+    if n == 100:
+        ok = tick * 1e6 <= TICK_TARGET_US
+        verdict = (
+            f"; target <= {TICK_TARGET_US:g} us at 100 obstacles: {'met' if ok else 'NOT met'}"
+        )
+    print(
+        f"    {tick * 1e6:7.1f} us CPU per tick (median of {repeats}){verdict}; one FCL "
+        f"distance query {query * 1e6:.1f} us (tick / query {tick / query:.1f})"
     )
     print(
-        f"    {best * 1e6:7.1f} us per tick (best of {repeats}); split (us): "
-        f"sense {t_sense / ticks * 1e6:.1f}, control {t_ctl / ticks * 1e6:.1f}, "
-        f"integrate {t_int / ticks * 1e6:.1f}, record and checks {rest * 1e6:.1f}; "
-        f"one FCL distance query {q_best * 1e6:.1f} us (tick / query {best / q_best:.1f})"
+        f"    split (us, one instrumented loop of {ticks} ticks, {total / ticks * 1e6:.1f} us "
+        "per tick with the timers): "
+        + ", ".join(f"{k} {v / ticks * 1e6:.1f}" for k, v in parts.items())
     )
     base = held["neither"][0]
-    parts = [
-        f"{name} {spent * 1e6:.1f} us ({count} ticks, x{spent / base:.2f})"
-        for name, (spent, count) in held.items()
+    out = [
+        f"{name} {spent_ * 1e6:.1f} us ({count} ticks, x{spent_ / base:.2f})"
+        for name, (spent_, count) in held.items()
     ]
-    print("    control on avoidance ticks: " + "; ".join(parts))
+    print("    control on avoidance ticks: " + "; ".join(out))
 
 
 def main() -> None:

@@ -33,12 +33,10 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
 
 import numpy as np
+from cpu_timing import per_call, timed
 
 from navstack.kernels.batch import within_range
 from navstack.mission import run_mission
@@ -70,25 +68,6 @@ def mission(spec: MapSpec) -> tuple[SimResult, float]:
     return res.sim, cpu - res.plan.planning_time - res.plan.simplify_time
 
 
-@contextmanager
-def timed(owner: type, name: str, spent: dict[str, float]) -> Iterator[None]:
-    """Accumulate the CPU time of ``owner.name`` calls into ``spent[name]`` while active."""
-    inner: Callable[..., Any] = getattr(owner, name)
-
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        t0 = time.process_time()
-        try:
-            return inner(*args, **kwargs)
-        finally:
-            spent[name] = spent.get(name, 0.0) + time.process_time() - t0
-
-    setattr(owner, name, wrapper)
-    try:
-        yield
-    finally:
-        setattr(owner, name, inner)
-
-
 def split(spec: MapSpec) -> tuple[float, dict[str, float], int]:
     """CPU per tick of one instrumented mission and of its parts, s."""
     spent: dict[str, float] = {}
@@ -108,17 +87,6 @@ def split(spec: MapSpec) -> tuple[float, dict[str, float], int]:
     }
     parts["rest"] = cpu / n - sum(parts.values())
     return cpu / n, parts, n
-
-
-def per_call(fn: Callable[[int], object], n: int, repeats: int) -> float:
-    """Median over ``repeats`` of the CPU per call of ``fn(k)`` for k in range(n), s."""
-    out = []
-    for _ in range(repeats):
-        t0 = time.process_time()
-        for k in range(n):
-            fn(k)
-        out.append((time.process_time() - t0) / n)
-    return statistics.median(out)
 
 
 _FIRST_CALL = """

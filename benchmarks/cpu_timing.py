@@ -1,0 +1,40 @@
+"""CPU-time helpers the benchmarks share: a method timer and a per-call median."""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+
+@contextmanager
+def timed(owner: type, name: str, spent: dict[str, float]) -> Iterator[None]:
+    """Accumulate the CPU time (s) of every ``owner.name`` call into ``spent[name]`` while
+    active (the method is wrapped on the class and restored on exit)."""
+    inner: Callable[..., Any] = getattr(owner, name)
+
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        t0 = time.process_time()
+        try:
+            return inner(*args, **kwargs)
+        finally:
+            spent[name] = spent.get(name, 0.0) + time.process_time() - t0
+
+    setattr(owner, name, wrapper)
+    try:
+        yield
+    finally:
+        setattr(owner, name, inner)
+
+
+def per_call(fn: Callable[[int], object], n: int, repeats: int) -> float:
+    """Median over ``repeats`` rounds of the CPU time per call of ``fn(k)``, k in range(n), s."""
+    out = []
+    for _ in range(repeats):
+        t0 = time.process_time()
+        for k in range(n):
+            fn(k)
+        out.append((time.process_time() - t0) / n)
+    return statistics.median(out)
