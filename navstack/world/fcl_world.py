@@ -537,11 +537,12 @@ class World:
         """Every obstacle piece whose surface is at most ``distance`` from ``p``.
 
         Candidates: the neighbour list (:attr:`neighbours`), refreshed by the FCL broad
-        phase (:meth:`broad_phase`) only when the robot or the moving obstacles may have used
-        up its skin; exact values: the compiled kernel
-        (:func:`navstack.kernels.batch.distances`) on the piece table, which agrees with FCL's
-        narrow phase to ~1e-12 m outside the pieces and with :func:`signed_distance` inside
-        (a polygon piece inside: its polygon's exterior).
+        phase (the manager's AABB tree against a sphere of radius ``distance`` + skin) only
+        when the robot or the moving obstacles may have used up its skin; exact values: the
+        compiled kernel (:func:`navstack.kernels.batch.within_range`) on the piece table,
+        which agrees with FCL's narrow phase to ~1e-14 m outside the pieces and with
+        :func:`signed_distance` inside (a polygon piece inside: its polygon's exterior).
+        :meth:`broad_phase` is the uncached FCL query it is tested against.
 
         Parameters
         ----------
