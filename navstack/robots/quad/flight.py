@@ -1,7 +1,7 @@
 """Compiled core of the flying quad-rotor: rotations, rotor mixing, the rigid body (4.7)/(4.12)
 with its RK4 step, the inner loop, and the sub-step loop of one outer tick.
 
-Every function here is a :func:`navstack.compiled.kernel` over floats and arrays; the public
+Every function here is a :func:`navstack.kernels.jit.kernel` over floats and arrays; the public
 Python API (:mod:`navstack.robots.quad.rigid`, :mod:`navstack.robots.quad.inner`,
 :class:`navstack.robots.quad.plant.RigidBodyPlant`) wraps them, so each equation has one
 implementation. Frames, rotor layout and units are documented in
@@ -23,7 +23,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from navstack.compiled import kernel
+from navstack.kernels.jit import kernel
 
 Vec = NDArray[np.float64]
 

@@ -1,4 +1,4 @@
-"""Compiled kernels: one decorator for every numba-compiled function of the package.
+"""The one decorator for every numba-compiled function of the package.
 
 Kernels are ``numba.njit`` functions over floats and NumPy arrays, compiled on first call and
 cached on disk next to their module (``cache=True``), so a new process loads them in
