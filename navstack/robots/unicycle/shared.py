@@ -25,10 +25,16 @@ Decisions where the thesis is loose (each tested in
   gives N_L. If the projected direction, followed for ``r + hysteresis``, comes within
   ``r + hysteresis`` of another such piece (farther pieces take over as the nearest one when
   the robot gets there), a free heading on the same side is tried, then the other tangent.
+  Turning back to the other tangent heads where the switch did not look, so that tangent is
+  tested against every sensed piece, not only the active ones (in a corridor as wide as the
+  band, ``2 (r + hysteresis)``, it otherwise led back down the corridor past the wall behind).
 - **Recovery** (mode ``"blocked"``; beyond the thesis, issue 14). When no tangent is free the
   robot takes the free heading nearest the goal direction (:meth:`SharedController._free_direction`:
   room measured on the guard's own tangent-plane bound, every 10°): it turns in place toward
-  the side with room, or backs out the way it came when only that is free. It used to
+  the side with room, or backs out the way it came when only that is free. On the chosen
+  side, a heading with ``STEP_ROOM`` of the full room is enough for a step when none has it
+  all (at the corner of a passage about ``2 (r + hysteresis)`` wide none does, and the robot
+  used to back out of the whole corridor). It used to
   retreat along the mean of the active normals, which in an L-shaped corridor backs the
   robot down the corridor, or into a wall. Only the target changes: the guard still clamps
   the command, so the guarantee is the guard's, as in every mode.
@@ -99,6 +105,11 @@ AMBIGUOUS = 0.5
 
 ESCAPE_HEADINGS = 36
 """Headings tried by the blocked mode's free-direction search (every 10°)."""
+
+STEP_ROOM = 0.5
+"""Fraction of ``r + hysteresis`` of room that is enough for a step on the chosen side in the
+blocked mode's search when no heading there has the full room (a passage about
+``2 (r + hysteresis)`` wide has none at its corners)."""
 
 HANDOVER_HOLD = 1e-6
 """Guard cut, m/s, above which avoidance entered by the guard hand-over is kept."""
@@ -337,12 +348,17 @@ class SharedController:
             # nearly head-on at a new primary piece (two pieces meeting at a corner take turns
             # as the nearest): keep the direction of last tick's avoidance target
             order.reverse()
+        key0 = (primary.obstacle_id, primary.piece)
+        behind = [o for o in pieces if (o.obstacle_id, o.piece) != key0]
         for k, (tan, side) in enumerate(order):
             cand = self._tilt(tan, n_hat, d - cfg.radius)
             heading = math.atan2(cand[1], cand[0])
+            # the chosen side looks where the switch looked (the active pieces); turning back
+            # the other way heads where it did not, so that tangent is tested against every
+            # sensed piece (in a corridor: the wall behind)
             if not any(
                 heading_unsafe(p, heading, (o.point[0], o.point[1]), rr, horizon)
-                for o in active[1:]
+                for o in (active[1:] if k == 0 else behind)
             ):
                 return (length * cand[0], length * cand[1]), "avoidance", primary.obstacle_id, side
             if k == 0:
@@ -375,7 +391,9 @@ class SharedController:
         backing out the way the robot came when only that is free); with none free, the one
         with the most room. The previous escape is kept while it is still free, so the robot
         does not dither between two openings. With ``around`` (a heading, rad) only headings
-        within 90° of it count, and None is returned when none of them is free.
+        within 90° of it count; when none of them is free, the one nearest the goal direction
+        with ``room >= STEP_ROOM (r + hysteresis)`` is taken (a step on that side), and None is
+        returned when there is none.
         """
         cfg = self.config
         need = cfg.radius + cfg.hysteresis
@@ -407,7 +425,12 @@ class SharedController:
             if not allowed(h):
                 continue
             free = room(h)
-            key = (1.0, math.cos(h - goal_h)) if free >= need else (0.0, free)
+            if free >= need:
+                key = (2.0, math.cos(h - goal_h))
+            elif around is not None and free >= STEP_ROOM * need:
+                key = (1.0, math.cos(h - goal_h))  # a step on the chosen side (see above)
+            else:
+                key = (0.0, free)
             if key > best_key:
                 best, best_key = h, key
         if around is not None and best_key[0] < 1.0:

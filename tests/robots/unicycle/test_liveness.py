@@ -8,7 +8,8 @@ One small deterministic case per failure class found on the parent of the fix, e
   current closest point as safe, the guard braked ν to 0 in tracking mode: parked), including
   the bundled Fig 3.1 map with the sensor-noise law and its plan;
 - a goal just behind an obstacle near the straight line (the same parking, beside the rock);
-- an L-shaped corridor (the blocked mode backed the robot down the corridor, or into a wall);
+- an L-shaped corridor (the blocked mode backed the robot down the corridor, or into a wall),
+  also one as wide as the avoidance band, ``2 (r + hysteresis)``;
 - a crosser faster than the robot (the sensor-noise law took the tangent on the side the
   crosser was heading and was hit from behind);
 
@@ -173,6 +174,20 @@ def test_l_shaped_corridor_corner_is_turned(law: str) -> None:
     """0.9 m wide for r = 0.3 (0.15 m each side, narrower than r + hysteresis), waypoints at
     the corner and up the leg, as a plan with a small margin gives them."""
     spec = _l_corridor(0.9, 0.3)
+    res = _run(spec, law, waypoints=[(0.0, 0.0), (8.0, 0.0), (8.0, 7.0)])
+    _assert_live_and_safe(res)
+
+
+@pytest.mark.parametrize("law", ["saturation", "sensor_noise"])
+@pytest.mark.parametrize("slack", [0.0, -0.02, 0.05])
+def test_l_shaped_corridor_as_wide_as_the_avoidance_band(law: str, slack: float) -> None:
+    """A corridor ``2 (r + hysteresis) + slack`` wide (r = 0.25 m, hysteresis 0.1 m): both
+    walls lie inside the band, and no heading at the corner has ``r + hysteresis`` of room.
+    The robot used to turn back down the corridor (the other tangent was tested against the
+    pieces ahead only, not the wall behind), then keep backing out (the blocked mode found no
+    heading with the full room on the chosen side): ``stalled`` for slack 0 (sensor-noise)
+    and -0.02 m (both laws)."""
+    spec = _l_corridor(2 * (0.25 + 0.1) + slack, 0.25)
     res = _run(spec, law, waypoints=[(0.0, 0.0), (8.0, 0.0), (8.0, 7.0)])
     _assert_live_and_safe(res)
 
