@@ -346,3 +346,37 @@ def test_bad_back_end_options_are_one_line_errors() -> None:
         NavstackError, match=r"cannot reach the Dask scheduler tcp://127\.0\.0\.1:9"
     ):
         DaskBackend("tcp://127.0.0.1:9", connect_timeout=2.0)
+
+
+def test_a_random_field_is_drawn_per_trial_planned_and_reproducible() -> None:
+    """The ``field`` parameter: circles drawn from the trial's generator, added to the static
+    (planned) obstacles, every gap as asked; the same trial draws the same field; a spec
+    without it draws what it drew before."""
+    doc = _spec_doc(planners=["none"], scenarios=[str(ROOT / "maps/liveness/field_40.yaml")])
+    doc["params"].update(
+        unplanned="none", field={"count": 40, "radius": {"uniform": [0.3, 1.0]}, "gap": 0.6}
+    )
+    spec = parse_spec(doc, "field.yaml")
+    cell = spec.cells[0]
+    kind = get_kind(cell.kind)
+    p = kind.sample(cell.params, cell.context, trial_seeds(3, 0).sample_rng())
+    field = p["field"]
+    assert len(field) == 40
+    for k, (x, y, rad) in enumerate(field):
+        assert 0.3 <= rad <= 1.0
+        for q in (p["start"], p["goal"]):
+            assert math.dist((x, y), q) >= rad + 0.25 + 1.0
+        for x2, y2, r2 in field[:k]:
+            assert math.dist((x, y), (x2, y2)) - rad - r2 >= 0.6
+    assert p == kind.sample(cell.params, cell.context, trial_seeds(3, 0).sample_rng())
+    assert (
+        p["field"]
+        != kind.sample(cell.params, cell.context, trial_seeds(3, 1).sample_rng())["field"]
+    )
+    plain = dict(doc["params"])
+    del plain["field"]
+    spec2 = parse_spec({**doc, "params": plain}, "plain.yaml")
+    q = kind.sample(spec2.cells[0].params, spec2.cells[0].context, trial_seeds(3, 0).sample_rng())
+    assert "field" not in q
+    with pytest.raises(ConfigError, match="a field needs a count"):
+        parse_spec({**doc, "params": {**doc["params"], "field": {"gap": 0.6}}}, "bad.yaml")

@@ -46,7 +46,9 @@ from navstack.experiments.seeding import TrialSeeds
 from navstack.planning.config import PlannerConfig
 from navstack.sequencing.follower import FOLLOW_MODES
 from navstack.world.fcl_world import World
+from navstack.world.generate import CircleField, circle_field
 from navstack.world.motion import ConstantVelocity, Motion
+from navstack.world.shapes import Circle
 from navstack.world.spec import MapSpec
 
 NO_PLANNER = "none"
@@ -68,6 +70,75 @@ class TrialKind:
 
 
 _UNPLANNED_KEYS = ("placement", "count", "radius", "margin", "gap", "attempts", "speed", "heading")
+
+
+_FIELD_KEYS = ("count", "radius", "gap", "margin", "attempts")
+
+
+def check_field(value: object, where: Where) -> dict[str, Any]:
+    """The ``field`` parameter: random circles added to a 2-D map's static obstacles,
+    ``{count, radius, gap, margin, attempts}`` (count and radius fixed or drawn; gap m between
+    circles, to the bounds and to the map's obstacles; margin m beyond r from the start and
+    the goal)."""
+    data = P.mapping(value, where)
+    P.check_keys(data, _FIELD_KEYS, where)
+    out: dict[str, Any] = {"gap": 0.6, "margin": 1.0, "attempts": 1000}
+    out.update(data)
+    if "count" not in out:
+        where.key("count").fail("a field needs a count")
+    out["count"] = P.check_number_param(out["count"], where.key("count"), minimum=0)
+    lo, hi = P.number_range(out["count"])
+    if lo != math.floor(lo) or hi != math.floor(hi):
+        where.key("count").fail("expected whole numbers")
+    out["radius"] = P.check_number_param(out.get("radius", 0.5), where.key("radius"), minimum=0)
+    if P.number_range(out["radius"])[0] <= 0:
+        where.key("radius").fail("expected radii > 0")
+    out["gap"] = P.number(out["gap"], where.key("gap"), minimum=0.0)
+    out["margin"] = P.number(out["margin"], where.key("margin"), minimum=0.0)
+    out["attempts"] = P.whole(out["attempts"], where.key("attempts"), minimum=1)
+    return out
+
+
+def place_field(
+    cfg: Mapping[str, Any],
+    spec: MapSpec,
+    static: World,
+    start: tuple[float, ...],
+    goal: tuple[float, ...],
+    rng: np.random.Generator,
+) -> list[list[float]]:
+    """A random circle field (:func:`navstack.world.generate.circle_field`) drawn from the
+    trial's ``rng``: the count, then per circle its radius and centres; kept ``r + margin``
+    from the start and the goal and ``gap`` from the bounds and the map's obstacles. Returned
+    as ``[[x, y, radius], ...]`` (m), JSON-ready."""
+    count = round(P.draw_number(cfg["count"], rng))
+    field = CircleField(
+        count=count,
+        radius_max=P.number_range(cfg["radius"])[1],
+        gap=float(cfg["gap"]),
+        keep_clear=spec.robot_radius + float(cfg["margin"]),
+        attempts=int(cfg["attempts"]),
+    )
+    circles = circle_field(
+        field,
+        lambda g: P.draw_number(cfg["radius"], g),
+        spec.bounds_low,
+        spec.bounds_high,
+        rng,
+        clear_of=(start, goal),
+        static=static if spec.obstacles else None,
+    )
+    return [[c.center[0], c.center[1], c.radius] for c in circles]
+
+
+def field_circles(field: object) -> tuple[Circle, ...]:
+    """The circles of a realised ``field`` (``[[x, y, radius], ...]``; none for no field)."""
+    if not isinstance(field, list):
+        return ()
+    return tuple(
+        Circle(id=f"field-{k}", center=(float(x), float(y)), radius=float(rad))
+        for k, (x, y, rad) in enumerate(field)
+    )
 
 
 def check_following(params: Mapping[str, Any], where: Where) -> None:

@@ -16,11 +16,14 @@ from navstack.experiments.fault_params import check_faults, realised_faults
 from navstack.experiments.kinds.base import (
     NO_PLANNER,
     TrialKind,
+    check_field,
     check_following,
     check_unplanned,
+    field_circles,
     map_fingerprint,
     moving_count,
     moving_reason,
+    place_field,
     place_unplanned,
     placed_motion,
     planner_fingerprint,
@@ -68,6 +71,7 @@ _UNICYCLE_PARAMS: dict[str, str] = {
     "min_start_goal_distance": "random start and goal at least this far apart, m (default 10)",
     "unplanned": "map, none, or {placement: random, count, radius, margin, gap, speed, heading}",
     "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (default none)",
+    "field": "random static (planned) circles: {count, radius, gap, margin, attempts}",
 }
 
 _DEFAULTS: dict[str, Any] = {
@@ -119,6 +123,8 @@ def _check_unicycle(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
     out["unplanned"] = check_unplanned(out["unplanned"], where.key("unplanned"))
     if "faults" in out:
         check_faults(out["faults"], where.key("faults"))
+    if "field" in out:
+        out["field"] = check_field(out["field"], where.key("field"))
     return out
 
 
@@ -201,6 +207,11 @@ def _sample_unicycle(
                 break
         else:
             raise ValueError("no random goal far enough from the start")
+    field: list[list[float]] | None = None
+    if "field" in params:  # drawn only when asked for: other studies draw what they drew
+        field = place_field(params["field"], spec, static, start, goal, rng)
+        spec = replace(spec, obstacles=spec.obstacles + field_circles(field))
+        static = World.from_map(spec, include_unplanned=False)
     out: dict[str, Any] = {
         "law": context.law,
         "layer": str(params.get("layer", "shared")),
@@ -232,6 +243,8 @@ def _sample_unicycle(
     else:
         out["unplanned"] = place_unplanned(unplanned, spec, static, start, goal, rng)
     out.update(moving_count(out["unplanned"], spec))
+    if field is not None:
+        out["field"] = field
     out.update(realised_faults(params, rng))  # drawn last: the other draws stay the same
     return out
 
@@ -251,6 +264,7 @@ def _run_unicycle(
     )
     spec = replace(
         spec,
+        obstacles=spec.obstacles + field_circles(realised.get("field")),
         start=tuple(realised["start"]),
         start_heading=float(realised["start_heading"]),
         goal=tuple(realised["goal"]),
