@@ -39,7 +39,11 @@ Decisions where the thesis is loose (each tested in
   robot down the corridor, or into a wall. Only the target changes: the guard still clamps
   the command, so the guarantee is the guard's, as in every mode.
 - **Going round.** The side (clockwise or not) taken round a piece is remembered and kept
-  while it stays free, so the robot does not flip between the two tangents tick by tick. When
+  while it stays free, so the robot does not flip between the two tangents tick by tick. It
+  is remembered for the last ``SIDE_MEMORY`` primary pieces of a spell of avoidance, so a
+  piece that is the nearest active one for a tick (the heading swinging across it) does not
+  make the robot forget its side round the piece it was going round (in a random field of
+  circles the robot then turned back and forth before a circle 3 m ahead). When
   the projection is nearly head-on (goal within 30° of the normal) at a different piece (two
   pieces of a corner take turns as the nearest), the tangent nearer last tick's target
   direction is kept.
@@ -110,6 +114,9 @@ STEP_ROOM = 0.5
 """Fraction of ``r + hysteresis`` of room that is enough for a step on the chosen side in the
 blocked mode's search when no heading there has the full room (a passage about
 ``2 (r + hysteresis)`` wide has none at its corners)."""
+
+SIDE_MEMORY = 4
+"""Primary pieces whose avoidance side is remembered during a spell of avoidance."""
 
 HANDOVER_HOLD = 1e-6
 """Guard cut, m/s, above which avoidance entered by the guard hand-over is kept."""
@@ -217,6 +224,11 @@ class ControllerMemory(NamedTuple):
         Which way round ``primary`` the robot went: +1 counter-clockwise, -1 clockwise.
     escape : float or None
         Direction of the previous tick's blocked-mode escape, rad (None when not blocked).
+    sides : tuple of ((str, int), int)
+        The side taken round each of the last ``SIDE_MEMORY`` primary pieces of this spell of
+        avoidance, most recent first (empty in tracking).
+    active : tuple of (str, int)
+        The pieces active in the previous tick's avoidance (empty in tracking).
     """
 
     zeta: int = 0
@@ -226,6 +238,8 @@ class ControllerMemory(NamedTuple):
     primary: tuple[str, int] | None = None
     side: int = 0
     escape: float | None = None
+    sides: tuple[tuple[tuple[str, int], int], ...] = ()
+    active: tuple[tuple[str, int], ...] = ()
 
 
 class ControlInfo(NamedTuple):
@@ -332,14 +346,18 @@ class SharedController:
         ccw = 1 if u[0] * tangent[0] + u[1] * tangent[1] > 0 else -1
         order = [(u, ccw), ((-u[0], -u[1]), -ccw)]
         prev = memory.target if memory.zeta == 1 else None
+        kept = dict(memory.sides).get((primary.obstacle_id, primary.piece), 0)
         vo = primary.velocity
         v_tan = vo[0] * u[0] + vo[1] * u[1]  # the piece's own speed along the chosen tangent
         if abs(v_tan) > MOVER_SPEED:
             # a moving piece (beyond the thesis): pass behind it, the tangent against its motion
             if v_tan > 0.0:
                 order.reverse()
-        elif memory.primary == (primary.obstacle_id, primary.piece) and memory.side == -ccw:
-            order.reverse()  # keep going round the way we went last tick: no flip-flopping
+        elif kept:
+            # keep going round the way we went round this piece: no flip-flopping, also when
+            # another piece was the nearest active one for a tick or two in between
+            if kept == -ccw:
+                order.reverse()
         elif (
             prev is not None
             and norm < AMBIGUOUS * math.hypot(*grad_s)
@@ -518,6 +536,7 @@ class SharedController:
         obstacle_id = None
         primary_key: tuple[str, int] | None = None
         side = 0
+        active_keys: tuple[tuple[str, int], ...] = ()
         out: _Command | None = None
         if not zeta:
             out = self._command(state, grad_s, 0, pg, memory, dt, goal_velocity, sensed)
@@ -529,11 +548,29 @@ class SharedController:
                 flags = [(det.obstacle_id, det.piece) in keys for det in detections]
                 zeta = int(any(flags))
         if zeta or out is None:
+            if memory.active:
+                # a piece active last tick stays active while either heading comes within
+                # r + 2 hysteresis of it: a heading swinging across the r + hysteresis line
+                # otherwise toggles it tick by tick (and with it the primary piece)
+                wide = rr + cfg.hysteresis
+                was = set(memory.active)
+                flags = [
+                    f
+                    or (
+                        (det.obstacle_id, det.piece) in was
+                        and (
+                            heading_unsafe(p, theta, q, wide, reach)
+                            or heading_unsafe(p, theta_g, q, wide, reach)
+                        )
+                    )
+                    for det, q, f in zip(detections, pts, flags, strict=True)
+                ]
             active = [det for det, f in zip(detections, flags, strict=True) if f]
             grad_u, mode, obstacle_id, side = self._avoidance_target(
                 p, theta, grad_s, active, reach, memory, detections
             )
             primary_key = (active[0].obstacle_id, active[0].piece)
+            active_keys = tuple((det.obstacle_id, det.piece) for det in active)
             dp = unified_vector(1, grad_u, grad_s)  # (2.9)
             out = self._command(state, dp, 1, pg, memory, dt, goal_velocity, sensed)
         eps, target, theta_d = out.eps, out.target, out.theta_d
@@ -552,7 +589,13 @@ class SharedController:
             obstacle_id,
         )
         escape = math.atan2(dp[1], dp[0]) if mode == "blocked" and (dp[0] or dp[1]) else None
-        new_memory = ControllerMemory(zeta, theta_d, pg, target, primary_key, side, escape)
+        sides: tuple[tuple[tuple[str, int], int], ...] = ()
+        if primary_key is not None:
+            older = tuple(e for e in memory.sides if e[0] != primary_key)
+            sides = ((primary_key, side), *older[: SIDE_MEMORY - 1])
+        new_memory = ControllerMemory(
+            zeta, theta_d, pg, target, primary_key, side, escape, sides, active_keys
+        )
         return UnicycleCommand(v, w), new_memory, info
 
     def _handover(

@@ -194,12 +194,14 @@ def test_l_shaped_corridor_as_wide_as_the_avoidance_band(law: str, slack: float)
 
 @pytest.mark.parametrize("law", ["saturation", "sensor_noise"])
 def test_recovery_mode_keeps_the_guarantee_in_a_dead_end(law: str) -> None:
-    """A dead-end pocket with the goal beyond its end wall: the robot is driven into the
-    recovery (blocked) mode, and stays out of the avoidance region (it cannot reach)."""
+    """A dead-end pocket 0.8 m wide (r = 0.3 m) with the goal beyond its end wall: the robot
+    is driven into the recovery (blocked) mode, and stays out of the avoidance region (it
+    does not reach). (With the pocket 0.9 m wide the sensor-noise law now stays in
+    avoidance at its mouth, never blocked.)"""
     pocket = [
-        {"id": "end", "type": "box", "center": [6.1, 0.0], "size": [0.2, 1.6]},
-        {"id": "top", "type": "box", "center": [4.5, 0.55], "size": [3.0, 0.2]},
-        {"id": "bottom", "type": "box", "center": [4.5, -0.55], "size": [3.0, 0.2]},
+        {"id": "end", "type": "box", "center": [6.1, 0.0], "size": [0.2, 1.5]},
+        {"id": "top", "type": "box", "center": [4.5, 0.5], "size": [3.0, 0.2]},
+        {"id": "bottom", "type": "box", "center": [4.5, -0.5], "size": [3.0, 0.2]},
     ]
     spec = _map(pocket, (0.0, 0.0), 0.0, (8.0, 0.0), r=0.3)
     res = _run(spec, law, duration=30.0)
