@@ -23,9 +23,13 @@ import numpy as np
 
 from navstack.errors import ConfigError
 from navstack.world.fcl_world import World
-from navstack.world.shapes import Circle
+from navstack.world.shapes import Box, Circle, Obstacle, Polygon
 
 RadiusDraw = Callable[[np.random.Generator], float]
+
+SHAPES = ("circle", "box", "polygon")
+"""Shapes a field may hold; a box or polygon of "radius" R lies inside the circle of radius R
+about its centre, so every gap holds for it as for that circle."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -46,7 +50,11 @@ class CircleField:
     attempts : int
         Centres drawn per circle before giving up (>= 1).
     prefix : str
-        Circle ids are ``f"{prefix}{k}"``.
+        Obstacle ids are ``f"{prefix}{k}"``.
+    shapes : tuple of str
+        Shapes drawn (uniformly) for each placed obstacle, from :data:`SHAPES`; a box gets a
+        random aspect and yaw, a polygon 3-7 vertices at random angles on its circle
+        (convex). With circles only (the default) no shape draws are made.
     """
 
     count: int
@@ -55,8 +63,13 @@ class CircleField:
     keep_clear: float = 1.0
     attempts: int = 1000
     prefix: str = "field-"
+    shapes: tuple[str, ...] = ("circle",)
 
     def __post_init__(self) -> None:
+        if not self.shapes or any(k not in SHAPES for k in self.shapes):
+            raise ConfigError(
+                f"field shapes must be some of {', '.join(SHAPES)}, got {self.shapes}"
+            )
         if self.count < 0:
             raise ConfigError(f"field count must be >= 0, got {self.count}")
         if not (math.isfinite(self.radius_max) and self.radius_max > 0):
@@ -69,6 +82,26 @@ class CircleField:
             raise ConfigError(f"field attempts must be >= 1, got {self.attempts}")
 
 
+def _shape(
+    config: CircleField, k: int, center: tuple[float, float], rad: float, rng: np.random.Generator
+) -> Obstacle:
+    """The k-th obstacle, of a shape drawn from ``config.shapes``, inside the circle."""
+    oid = f"{config.prefix}{k}"
+    kind = config.shapes[0] if len(config.shapes) == 1 else str(rng.choice(config.shapes))
+    if kind == "circle":
+        return Circle(id=oid, center=center, radius=rad)
+    if kind == "box":
+        a = float(rng.uniform(0.15, 0.85)) * math.pi / 2  # aspect: the diagonal's angle
+        yaw = float(rng.uniform(-math.pi, math.pi))
+        return Box(
+            id=oid, center=center, size=(2 * rad * math.cos(a), 2 * rad * math.sin(a)), yaw=yaw
+        )
+    n = int(rng.integers(3, 8))
+    angles = np.sort(rng.uniform(0.0, 2.0 * math.pi, n))
+    verts = tuple((center[0] + rad * math.cos(t), center[1] + rad * math.sin(t)) for t in angles)
+    return Polygon(id=oid, vertices=verts)
+
+
 def circle_field(
     config: CircleField,
     radius: RadiusDraw,
@@ -78,8 +111,8 @@ def circle_field(
     *,
     clear_of: Sequence[Sequence[float]] = (),
     static: World | None = None,
-) -> list[Circle]:
-    """Draw a field of circles (see the module docstring for what it guarantees).
+) -> list[Obstacle]:
+    """Draw a field of circles (or other shapes) (see the module docstring for what it guarantees).
 
     Parameters
     ----------
@@ -98,8 +131,9 @@ def circle_field(
 
     Returns
     -------
-    list of Circle
-        ``config.count`` circles, ids ``prefix0`` ... in placement order.
+    list of Obstacle
+        ``config.count`` obstacles (circles unless ``config.shapes`` says otherwise), ids
+        ``prefix0`` ... in placement order.
 
     Raises
     ------
@@ -113,7 +147,7 @@ def circle_field(
     hi = (float(high[0]), float(high[1]))
     grid: dict[tuple[int, int], list[tuple[float, float, float]]] = {}
     points = [(float(q[0]), float(q[1])) for q in clear_of]
-    placed: list[Circle] = []
+    placed: list[Obstacle] = []
     for k in range(config.count):
         rad = float(radius(rng))
         if not (0.0 < rad <= rmax):
@@ -137,7 +171,7 @@ def circle_field(
             if static is not None and not static.is_valid((x, y), edge):
                 continue
             grid.setdefault((i, j), []).append((x, y, rad))
-            placed.append(Circle(id=f"{config.prefix}{k}", center=(x, y), radius=rad))
+            placed.append(_shape(config, k, (x, y), rad, rng))
             break
         else:
             raise ValueError(

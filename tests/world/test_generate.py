@@ -14,6 +14,7 @@ from navstack.errors import ConfigError
 from navstack.world.fcl_world import World
 from navstack.world.generate import CircleField, circle_field
 from navstack.world.mapfile import parse_map
+from navstack.world.shapes import Box, Circle, Polygon
 
 
 def _uniform(lo: float, hi: float):  # type: ignore[no-untyped-def]
@@ -82,3 +83,58 @@ def test_a_field_too_dense_to_place_is_an_error() -> None:
         )
     with pytest.raises(ConfigError, match="gap"):
         CircleField(count=1, radius_max=0.5, gap=-0.1)
+
+
+def test_boxes_and_polygons_lie_in_their_circles_and_keep_the_gap() -> None:
+    """Mixed shapes: each box and polygon lies inside the circle it was placed as, so points
+    of each shape's boundary (its vertices; 16 points of a circle) are at least the gap from
+    every other shape (FCL distance)."""
+    cfg = CircleField(count=40, radius_max=1.5, gap=0.3, shapes=("circle", "box", "polygon"))
+    field = circle_field(cfg, _uniform(0.4, 1.5), (0, 0), (30, 30), np.random.default_rng(5))
+    kinds = {type(o).__name__ for o in field}
+    assert kinds == {"Circle", "Box", "Polygon"}
+    for o in field:
+        others = [q for q in field if q.id != o.id]
+        rest = World(others, dim=2)
+        for probe in _boundary_points(o):
+            cl = rest.clearance(probe)
+            assert cl is not None and cl.distance >= 0.3 - 1e-9
+        if isinstance(o, Box):
+            assert max(math.dist(q, o.center) for q in _boundary_points(o)) <= 1.5 + 1e-9
+
+
+def _boundary_points(o):  # type: ignore[no-untyped-def]
+    if isinstance(o, Circle):
+        return [
+            (o.center[0] + o.radius * math.cos(t), o.center[1] + o.radius * math.sin(t))
+            for t in np.linspace(0, 2 * math.pi, 16, endpoint=False)
+        ]
+    if isinstance(o, Box):
+        c, s = math.cos(o.yaw), math.sin(o.yaw)
+        hx, hy = o.size[0] / 2, o.size[1] / 2
+        return [
+            (o.center[0] + c * x - s * y, o.center[1] + s * x + c * y)
+            for x, y in ((hx, hy), (-hx, hy), (-hx, -hy), (hx, -hy))
+        ]
+    assert isinstance(o, Polygon)
+    return list(o.vertices)
+
+
+def test_a_circle_only_field_draws_the_same_with_shapes_given() -> None:
+    a = circle_field(
+        CircleField(count=30, radius_max=1.0, gap=0.5),
+        _uniform(0.3, 1.0),
+        (0, 0),
+        (30, 30),
+        np.random.default_rng(2),
+    )
+    b = circle_field(
+        CircleField(count=30, radius_max=1.0, gap=0.5, shapes=("circle",)),
+        _uniform(0.3, 1.0),
+        (0, 0),
+        (30, 30),
+        np.random.default_rng(2),
+    )
+    assert a == b
+    with pytest.raises(ConfigError, match="shapes"):
+        CircleField(count=1, radius_max=1.0, gap=0.1, shapes=("hexagon",))

@@ -46,9 +46,9 @@ from navstack.experiments.seeding import TrialSeeds
 from navstack.planning.config import PlannerConfig
 from navstack.sequencing.follower import FOLLOW_MODES
 from navstack.world.fcl_world import World
-from navstack.world.generate import CircleField, circle_field
+from navstack.world.generate import SHAPES, CircleField, circle_field
 from navstack.world.motion import ConstantVelocity, Motion
-from navstack.world.shapes import Circle
+from navstack.world.shapes import Box, Circle, Obstacle, Polygon
 from navstack.world.spec import MapSpec
 
 NO_PLANNER = "none"
@@ -72,14 +72,14 @@ class TrialKind:
 _UNPLANNED_KEYS = ("placement", "count", "radius", "margin", "gap", "attempts", "speed", "heading")
 
 
-_FIELD_KEYS = ("count", "radius", "gap", "margin", "attempts")
+_FIELD_KEYS = ("count", "radius", "gap", "margin", "attempts", "shapes")
 
 
 def check_field(value: object, where: Where) -> dict[str, Any]:
-    """The ``field`` parameter: random circles added to a 2-D map's static obstacles,
-    ``{count, radius, gap, margin, attempts}`` (count and radius fixed or drawn; gap m between
-    circles, to the bounds and to the map's obstacles; margin m beyond r from the start and
-    the goal)."""
+    """The ``field`` parameter: random obstacles added to a 2-D map's static obstacles,
+    ``{count, radius, gap, margin, attempts, shapes}`` (count and radius fixed or drawn; gap m
+    between their bounding circles, to the bounds and to the map's obstacles; margin m beyond
+    r from the start and the goal; shapes a list of circle, box, polygon, default circle)."""
     data = P.mapping(value, where)
     P.check_keys(data, _FIELD_KEYS, where)
     out: dict[str, Any] = {"gap": 0.6, "margin": 1.0, "attempts": 1000}
@@ -96,6 +96,13 @@ def check_field(value: object, where: Where) -> dict[str, Any]:
     out["gap"] = P.number(out["gap"], where.key("gap"), minimum=0.0)
     out["margin"] = P.number(out["margin"], where.key("margin"), minimum=0.0)
     out["attempts"] = P.whole(out["attempts"], where.key("attempts"), minimum=1)
+    shapes = P.names(out.get("shapes", ["circle"]), where.key("shapes"))
+    for k in shapes:
+        if k not in SHAPES:
+            hint = P.did_you_mean(k, SHAPES)
+            where.key("shapes").fail(f"expected some of {', '.join(SHAPES)}, got {k!r}{hint}")
+    if shapes != ("circle",):
+        out["shapes"] = list(shapes)
     return out
 
 
@@ -110,7 +117,7 @@ def place_field(
     """A random circle field (:func:`navstack.world.generate.circle_field`) drawn from the
     trial's ``rng``: the count, then per circle its radius and centres; kept ``r + margin``
     from the start and the goal and ``gap`` from the bounds and the map's obstacles. Returned
-    as ``[[x, y, radius], ...]`` (m), JSON-ready."""
+    as ``[x, y, radius]`` per circle and a map-file mapping per box or polygon, JSON-ready."""
     count = round(P.draw_number(cfg["count"], rng))
     field = CircleField(
         count=count,
@@ -118,6 +125,7 @@ def place_field(
         gap=float(cfg["gap"]),
         keep_clear=spec.robot_radius + float(cfg["margin"]),
         attempts=int(cfg["attempts"]),
+        shapes=tuple(cfg.get("shapes", ("circle",))),
     )
     circles = circle_field(
         field,
@@ -128,17 +136,48 @@ def place_field(
         clear_of=(start, goal),
         static=static if spec.obstacles else None,
     )
-    return [[c.center[0], c.center[1], c.radius] for c in circles]
+    out: list[Any] = []
+    for o in circles:
+        if isinstance(o, Circle):
+            out.append([o.center[0], o.center[1], o.radius])
+        else:
+            out.append(_obstacle_document(o))
+    return out
 
 
-def field_circles(field: object) -> tuple[Circle, ...]:
-    """The circles of a realised ``field`` (``[[x, y, radius], ...]``; none for no field)."""
+def _obstacle_document(o: Obstacle) -> dict[str, Any]:
+    if isinstance(o, Box):
+        return {"type": "box", "center": list(o.center), "size": list(o.size), "yaw": o.yaw}
+    if isinstance(o, Polygon):
+        return {"type": "polygon", "vertices": [list(v) for v in o.vertices]}
+    raise TypeError(f"no field form for {type(o).__name__}")
+
+
+def field_circles(field: object) -> tuple[Obstacle, ...]:
+    """The obstacles of a realised ``field`` (see :func:`place_field`; none for no field)."""
     if not isinstance(field, list):
         return ()
-    return tuple(
-        Circle(id=f"field-{k}", center=(float(x), float(y)), radius=float(rad))
-        for k, (x, y, rad) in enumerate(field)
-    )
+    out: list[Obstacle] = []
+    for k, o in enumerate(field):
+        oid = f"field-{k}"
+        if isinstance(o, dict) and o["type"] == "box":
+            c, sz = o["center"], o["size"]
+            out.append(
+                Box(
+                    id=oid,
+                    center=(float(c[0]), float(c[1])),
+                    size=(float(sz[0]), float(sz[1])),
+                    yaw=float(o["yaw"]),
+                )
+            )
+        elif isinstance(o, dict):
+            out.append(
+                Polygon(id=oid, vertices=tuple((float(x), float(y)) for x, y in o["vertices"]))
+            )
+        else:
+            x, y, rad = o
+            out.append(Circle(id=oid, center=(float(x), float(y)), radius=float(rad)))
+    return tuple(out)
 
 
 def check_following(params: Mapping[str, Any], where: Where) -> None:

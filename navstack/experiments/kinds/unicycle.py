@@ -249,10 +249,9 @@ def _sample_unicycle(
     return out
 
 
-def _run_unicycle(
-    realised: Mapping[str, Any], context: UnicycleContext, seeds: TrialSeeds
-) -> dict[str, Any]:
-    spec = context.map
+def trial_map(realised: Mapping[str, Any], spec: MapSpec) -> MapSpec:
+    """The map a unicycle-mission trial runs on: the scenario ``spec`` with the trial's
+    field (static), start, heading, goal and unplanned obstacles (with their motions)."""
     unplanned = realised["unplanned"]
     obstacles = (
         spec.unplanned
@@ -262,7 +261,7 @@ def _run_unicycle(
             for o in unplanned
         )
     )
-    spec = replace(
+    return replace(
         spec,
         obstacles=spec.obstacles + field_circles(realised.get("field")),
         start=tuple(realised["start"]),
@@ -271,6 +270,12 @@ def _run_unicycle(
         unplanned=obstacles,
         motion=spec.motion if unplanned == "map" else placed_motion(unplanned),
     )
+
+
+def _run_unicycle(
+    realised: Mapping[str, Any], context: UnicycleContext, seeds: TrialSeeds
+) -> dict[str, Any]:
+    spec = trial_map(realised, context.map)
     run = RunSpec(
         law=str(realised["law"]),
         seed=seeds.sim,
