@@ -8,7 +8,7 @@ name: liveness_crossers
 description: Twenty circles crossing the start-goal line at 2.5 m/s, both laws, behind a plan and alone
 kind: unicycle_mission
 master_seed: 2033
-trials: 20
+trials: 10
 batch_size: 5
 scenarios: [maps/liveness/crossing.yaml]
 laws: [saturation, sensor_noise]

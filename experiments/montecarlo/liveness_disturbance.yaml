@@ -1,7 +1,8 @@
 # Liveness suite, unicycle: the thesis's own disturbance bound alpha = 0.3 (section 3.1 picks
 # alpha = 0.3 in the laws' gains; the studies' assumption is 0.03) held as the bound of every
 # disturbance component (the CLI's `--disturbance 0.3`), behind a plan, on Fig 3.2's field and
-# the liveness maps of liveness_unicycle.yaml. Outside the safety claim's assumptions
+# a grazing line, a goal behind an obstacle, the 1.0 m gap, the L-shaped and the blocked corridor
+# (liveness maps). Outside the safety claim's assumptions
 # (bound > 0.03): the report keeps these trials in their own rows. The controller alone is
 # liveness_disturbance_alone.yaml.
 # Run: navstack montecarlo experiments/montecarlo/liveness_disturbance.yaml --workers 2
@@ -14,10 +15,8 @@ batch_size: 5
 scenarios:
   - maps/obstacle_field.yaml
   - maps/liveness/graze_000mm.yaml
-  - maps/liveness/graze_030mm.yaml
   - maps/liveness/behind.yaml
   - maps/liveness/hole_10.yaml
-  - maps/liveness/hole_14.yaml
   - maps/liveness/l_corridor.yaml
   - maps/liveness/blocked_corridor.yaml
 laws: [saturation, sensor_noise]

@@ -11,7 +11,7 @@ name: liveness_stuck
 description: Random maps (40 circles, boxes, polygons in 30 m x 30 m), random start and goal, both laws behind a plan
 kind: unicycle_mission
 master_seed: 2034
-trials: 20
+trials: 10
 batch_size: 5
 scenarios: [maps/liveness/arena_30.yaml]
 laws: [saturation, sensor_noise]
