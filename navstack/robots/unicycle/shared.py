@@ -43,11 +43,7 @@ Decisions where the thesis is loose (each tested in
   is remembered for the last ``SIDE_MEMORY`` primary pieces of a spell of avoidance, so a
   piece that is the nearest active one for a tick (the heading swinging across it) does not
   make the robot forget its side round the piece it was going round (in a random field of
-  circles the robot then turned back and forth before a circle 3 m ahead). Likewise a piece
-  active in the last tick stays active while either heading comes within ``r + 2
-  hysteresis`` of it or it is itself that near (a heading swinging across the line, or a
-  wall abeam across the robot's normal, toggled the primary piece every tick: a two-tick
-  limit cycle in which the robot turned left and right in turn and stood still). When
+  circles the robot then turned back and forth before a circle 3 m ahead). When
   the projection is nearly head-on (goal within 30° of the normal) at a different piece (two
   pieces of a corner take turns as the nearest), the tangent nearer last tick's target
   direction is kept.
@@ -554,9 +550,8 @@ class SharedController:
         if zeta or out is None:
             if memory.active:
                 # a piece active last tick stays active while either heading comes within
-                # r + 2 hysteresis of it, or it is itself that near: a heading swinging across
-                # the r + hysteresis line (or a wall abeam, across the robot's own normal)
-                # otherwise toggles it tick by tick, and with it the primary piece
+                # r + 2 hysteresis of it: a heading swinging across the r + hysteresis line
+                # otherwise toggles it tick by tick (and with it the primary piece)
                 wide = rr + cfg.hysteresis
                 was = set(memory.active)
                 flags = [
@@ -564,8 +559,7 @@ class SharedController:
                     or (
                         (det.obstacle_id, det.piece) in was
                         and (
-                            det.distance <= wide
-                            or heading_unsafe(p, theta, q, wide, reach)
+                            heading_unsafe(p, theta, q, wide, reach)
                             or heading_unsafe(p, theta_g, q, wide, reach)
                         )
                     )
