@@ -12,7 +12,7 @@ name: liveness_stuck
 description: Random maps (60 circles, boxes, polygons in 30 m x 30 m, 5 unplanned rocks), random start and goal, both laws behind a plan
 kind: unicycle_mission
 master_seed: 2034
-trials: 10
+trials: 50
 batch_size: 5
 scenarios: [maps/liveness/arena_30.yaml]
 laws: [saturation, sensor_noise]
