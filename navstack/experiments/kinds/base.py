@@ -46,7 +46,9 @@ from navstack.experiments.seeding import TrialSeeds
 from navstack.planning.config import PlannerConfig
 from navstack.sequencing.follower import FOLLOW_MODES
 from navstack.world.fcl_world import World
+from navstack.world.generate import SHAPES, CircleField, circle_field
 from navstack.world.motion import ConstantVelocity, Motion
+from navstack.world.shapes import Box, Circle, Obstacle, Polygon
 from navstack.world.spec import MapSpec
 
 NO_PLANNER = "none"
@@ -68,6 +70,114 @@ class TrialKind:
 
 
 _UNPLANNED_KEYS = ("placement", "count", "radius", "margin", "gap", "attempts", "speed", "heading")
+
+
+_FIELD_KEYS = ("count", "radius", "gap", "margin", "attempts", "shapes")
+
+
+def check_field(value: object, where: Where) -> dict[str, Any]:
+    """The ``field`` parameter: random obstacles added to a 2-D map's static obstacles,
+    ``{count, radius, gap, margin, attempts, shapes}`` (count and radius fixed or drawn; gap m
+    between their bounding circles, to the bounds and to the map's obstacles; margin m beyond
+    r from the start and the goal; shapes a list of circle, box, polygon, default circle)."""
+    data = P.mapping(value, where)
+    P.check_keys(data, _FIELD_KEYS, where)
+    out: dict[str, Any] = {"gap": 0.6, "margin": 1.0, "attempts": 1000}
+    out.update(data)
+    if "count" not in out:
+        where.key("count").fail("a field needs a count")
+    out["count"] = P.check_number_param(out["count"], where.key("count"), minimum=0)
+    lo, hi = P.number_range(out["count"])
+    if lo != math.floor(lo) or hi != math.floor(hi):
+        where.key("count").fail("expected whole numbers")
+    out["radius"] = P.check_number_param(out.get("radius", 0.5), where.key("radius"), minimum=0)
+    if P.number_range(out["radius"])[0] <= 0:
+        where.key("radius").fail("expected radii > 0")
+    out["gap"] = P.number(out["gap"], where.key("gap"), minimum=0.0)
+    out["margin"] = P.number(out["margin"], where.key("margin"), minimum=0.0)
+    out["attempts"] = P.whole(out["attempts"], where.key("attempts"), minimum=1)
+    shapes = P.names(out.get("shapes", ["circle"]), where.key("shapes"))
+    for k in shapes:
+        if k not in SHAPES:
+            hint = P.did_you_mean(k, SHAPES)
+            where.key("shapes").fail(f"expected some of {', '.join(SHAPES)}, got {k!r}{hint}")
+    if shapes != ("circle",):
+        out["shapes"] = list(shapes)
+    return out
+
+
+def place_field(
+    cfg: Mapping[str, Any],
+    spec: MapSpec,
+    static: World,
+    start: tuple[float, ...],
+    goal: tuple[float, ...],
+    rng: np.random.Generator,
+) -> list[list[float]]:
+    """A random circle field (:func:`navstack.world.generate.circle_field`) drawn from the
+    trial's ``rng``: the count, then per circle its radius and centres; kept ``r + margin``
+    from the start and the goal and ``gap`` from the bounds and the map's obstacles. Returned
+    as ``[x, y, radius]`` per circle and a map-file mapping per box or polygon, JSON-ready."""
+    count = round(P.draw_number(cfg["count"], rng))
+    field = CircleField(
+        count=count,
+        radius_max=P.number_range(cfg["radius"])[1],
+        gap=float(cfg["gap"]),
+        keep_clear=spec.robot_radius + float(cfg["margin"]),
+        attempts=int(cfg["attempts"]),
+        shapes=tuple(cfg.get("shapes", ("circle",))),
+    )
+    circles = circle_field(
+        field,
+        lambda g: P.draw_number(cfg["radius"], g),
+        spec.bounds_low,
+        spec.bounds_high,
+        rng,
+        clear_of=(start, goal),
+        static=static if spec.obstacles else None,
+    )
+    out: list[Any] = []
+    for o in circles:
+        if isinstance(o, Circle):
+            out.append([o.center[0], o.center[1], o.radius])
+        else:
+            out.append(_obstacle_document(o))
+    return out
+
+
+def _obstacle_document(o: Obstacle) -> dict[str, Any]:
+    if isinstance(o, Box):
+        return {"type": "box", "center": list(o.center), "size": list(o.size), "yaw": o.yaw}
+    if isinstance(o, Polygon):
+        return {"type": "polygon", "vertices": [list(v) for v in o.vertices]}
+    raise TypeError(f"no field form for {type(o).__name__}")
+
+
+def field_circles(field: object) -> tuple[Obstacle, ...]:
+    """The obstacles of a realised ``field`` (see :func:`place_field`; none for no field)."""
+    if not isinstance(field, list):
+        return ()
+    out: list[Obstacle] = []
+    for k, o in enumerate(field):
+        oid = f"field-{k}"
+        if isinstance(o, dict) and o["type"] == "box":
+            c, sz = o["center"], o["size"]
+            out.append(
+                Box(
+                    id=oid,
+                    center=(float(c[0]), float(c[1])),
+                    size=(float(sz[0]), float(sz[1])),
+                    yaw=float(o["yaw"]),
+                )
+            )
+        elif isinstance(o, dict):
+            out.append(
+                Polygon(id=oid, vertices=tuple((float(x), float(y)) for x, y in o["vertices"]))
+            )
+        else:
+            x, y, rad = o
+            out.append(Circle(id=oid, center=(float(x), float(y)), radius=float(rad)))
+    return tuple(out)
 
 
 def check_following(params: Mapping[str, Any], where: Where) -> None:
