@@ -139,11 +139,12 @@ def check_params(algorithm: Algorithm, params: Mapping[str, object]) -> None:
     ConfigError
         One line naming the parameter, the planner and the parameters it does have.
     """
-    og = _ompl_geometric()
-    cls = getattr(og, algorithm.ompl_class)
-    known = setters(algorithm)
+    if not params:  # every PlannerConfig checks its params: no OMPL lookup for none
+        return
+    cls = getattr(_ompl_geometric(), algorithm.ompl_class)
     for key, value in params.items():
         if not hasattr(cls, setter_name(key)):
+            known = setters(algorithm)
             close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
             raise ConfigError(

@@ -10,7 +10,7 @@ from typing import Any
 from navstack.errors import UnknownNameError
 from navstack.outpaths import check_folder, path_arg
 from navstack.registry import unknown_name_message
-from navstack.reproduce.report import write_experiment, write_index
+from navstack.reproduce.report import claims_tally, write_experiment, write_index
 from navstack.reproduce.runner import ExperimentResult, RunOutcome, run_experiment
 from navstack.reproduce.spec import ExperimentSpec, load_experiment
 from navstack.text import printable
@@ -108,8 +108,7 @@ def run(args: argparse.Namespace) -> int:
         results.append(result)
         if not result.all_hold:
             failed.append(spec.name)
-    held = sum(c.holds for r in results for c in r.claims)
-    total = sum(len(r.claims) for r in results)
+    held, total = claims_tally(results)
     index = write_index(args.out, results)
     print(f"{held}/{total} claims hold in {len(results)} experiment(s); index: {index[0]}")
     if failed:

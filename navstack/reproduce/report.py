@@ -192,6 +192,14 @@ def _markdown(
     return "\n".join(lines) + "\n"
 
 
+def claims_tally(results: list[ExperimentResult]) -> tuple[int, int]:
+    """(claims that hold, claims checked) over ``results``."""
+    return (
+        sum(c.holds for r in results for c in r.claims),
+        sum(len(r.claims) for r in results),
+    )
+
+
 def write_index(out: Path, results: list[ExperimentResult]) -> list[Path]:
     """Write ``index.md`` and ``index.html`` in ``out``: one line per experiment (figure, title,
     claims that hold of those checked), linking its ``report.md``.
@@ -202,8 +210,7 @@ def write_index(out: Path, results: list[ExperimentResult]) -> list[Path]:
         The two files.
     """
     out.mkdir(parents=True, exist_ok=True)
-    held = sum(c.holds for r in results for c in r.claims)
-    total = sum(len(r.claims) for r in results)
+    held, total = claims_tally(results)
     md = [
         "# Thesis experiments",
         "",

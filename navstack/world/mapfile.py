@@ -495,12 +495,7 @@ def _parse_grid_key(value: object, where: _Where, count: int) -> list[Obstacle]:
     if not is_grid_document(data):
         where.key("file").fail(f"{name}: not a map_server YAML (it needs image and resolution)")
     grid = grid_from_document(data, source, unknown_occupied=unknown == "occupied")
-    boxes = _grid_obstacles(grid, where)
-    if count + len(boxes) > MAX_OBSTACLES:
-        where.fail(
-            f"{count} obstacles and {len(boxes)} grid boxes: at most {MAX_OBSTACLES} per map"
-        )
-    return boxes
+    return _grid_obstacles(grid, where, count)
 
 
 def parse_map(data: object, source: str = "<memory>") -> MapSpec:
@@ -770,12 +765,15 @@ def load_grid_map(
     return spec
 
 
-def _grid_obstacles(grid: OccupancyGrid, where: _Where) -> list[Obstacle]:
+def _grid_obstacles(grid: OccupancyGrid, where: _Where, count: int = 0) -> list[Obstacle]:
+    """The grid's boxes, refused when they and the map's ``count`` other obstacles exceed
+    :data:`MAX_OBSTACLES`."""
     boxes = grid_boxes(grid)
-    if len(boxes) > MAX_OBSTACLES:
+    if count + len(boxes) > MAX_OBSTACLES:
+        others = f"{count} obstacles and " if count else ""
         where.fail(
-            f"the grid's occupied cells make {len(boxes)} boxes: at most {MAX_OBSTACLES} per "
-            "map (use a coarser resolution)"
+            f"{others}the grid's occupied cells make {len(boxes)} boxes: at most "
+            f"{MAX_OBSTACLES} per map (use a coarser resolution)"
         )
     return list(boxes)
 
