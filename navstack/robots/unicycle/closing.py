@@ -38,6 +38,11 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+import numpy as np
+from numpy.typing import NDArray
+
+from navstack.kernels.jit import kernel
+from navstack.robots.unicycle.guard import detection_arrays
 from navstack.sensors.range_sensor import Detection
 
 MIN_DISTANCE = 1e-3
@@ -49,10 +54,78 @@ def closing_speed(p: Sequence[float], det: Detection) -> float:
     """``n · v_o``: how fast the detected piece approaches the robot at ``p``, m/s (negative:
     receding)."""
     v = det.velocity
-    d = det.distance
+    return float(
+        _closing(float(p[0]), float(p[1]), det.point[0], det.point[1], det.distance, v[0], v[1])
+    )
+
+
+@kernel
+def _closing(px: float, py: float, qx: float, qy: float, d: float, vx: float, vy: float) -> float:
+    """``n · v_o`` for the detection at ``(qx, qy)`` at distance ``d`` (0 for ``d <= 0``), m/s."""
     if d <= 0.0:
         return 0.0
-    return ((p[0] - det.point[0]) * v[0] + (p[1] - det.point[1]) * v[1]) / d
+    return ((px - qx) * vx + (py - qy) * vy) / d
+
+
+@kernel
+def advance_kernel(
+    px: float,
+    py: float,
+    points: NDArray[np.float64],
+    distances: NDArray[np.float64],
+    velocities: NDArray[np.float64],
+    horizon: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.int64], bool]:
+    """:func:`advance` on arrays.
+
+    Parameters
+    ----------
+    px, py : float
+        Robot position, m.
+    points : ndarray, shape (n, 2)
+        Detected closest points, m, nearest first.
+    distances : ndarray, shape (n,)
+        Their distances, m.
+    velocities : ndarray, shape (n, 2)
+        Their pieces' velocities, m/s.
+    horizon : float
+        ``T``, s (>= 0).
+
+    Returns
+    -------
+    points, distances : ndarray, shapes (n, 2) and (n,)
+        The advanced detections, sorted by advanced distance (stable); the inputs themselves
+        when nothing approaches.
+    order : ndarray of int64, shape (n,)
+        Row of the input each output row came from.
+    changed : bool
+        Whether any detection was advanced.
+    """
+    n = distances.shape[0]
+    order = np.arange(n)
+    if horizon <= 0.0:
+        return points, distances, order, False
+    out_p = points.copy()
+    out_d = distances.copy()
+    changed = False
+    for i in range(n):
+        vx, vy = velocities[i, 0], velocities[i, 1]
+        if not (vx or vy):
+            continue
+        d = distances[i]
+        c = _closing(px, py, points[i, 0], points[i, 1], d, vx, vy)
+        if c <= 0.0:
+            continue
+        d_new = max(d - c * horizon, MIN_DISTANCE)
+        f = (d - d_new) / d
+        out_p[i, 0] = points[i, 0] + f * (px - points[i, 0])
+        out_p[i, 1] = points[i, 1] + f * (py - points[i, 1])
+        out_d[i] = d_new
+        changed = True
+    if not changed:
+        return points, distances, order, False
+    order = np.argsort(out_d, kind="mergesort")  # stable, as list.sort
+    return out_p[order], out_d[order], order, True
 
 
 def advance(
@@ -77,26 +150,18 @@ def advance(
     """
     if horizon <= 0.0 or not any(d.velocity[0] or d.velocity[1] for d in detections):
         return detections
-    out = []
-    changed = False
-    for det in detections:
-        c = closing_speed(p, det)
-        if c <= 0.0:
-            out.append(det)
-            continue
-        d = det.distance
-        d_new = max(d - c * horizon, MIN_DISTANCE)
-        f = (d - d_new) / d
-        q = (
-            det.point[0] + f * (p[0] - det.point[0]),
-            det.point[1] + f * (p[1] - det.point[1]),
-        )
-        out.append(det._replace(point=q, distance=d_new))
-        changed = True
+    points, distances, velocities = detection_arrays(detections)
+    q, d, order, changed = advance_kernel(
+        float(p[0]), float(p[1]), points, distances, velocities, float(horizon)
+    )
     if not changed:
         return detections
-    out.sort(key=lambda det: det.distance)
-    return tuple(out)
+    return tuple(
+        detections[int(j)]._replace(point=(float(q[i, 0]), float(q[i, 1])), distance=float(d[i]))
+        if d[i] != distances[int(j)] or q[i, 0] != points[int(j), 0] or q[i, 1] != points[int(j), 1]
+        else detections[int(j)]
+        for i, j in enumerate(order)
+    )
 
 
 def check_horizon(horizon: float) -> bool:

@@ -34,7 +34,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
+import numpy as np
+from numpy.typing import NDArray
+
 from navstack.errors import ConfigError
+from navstack.kernels.jit import kernel
 from navstack.sensors.range_sensor import Detection
 
 
@@ -73,18 +77,124 @@ class GuardConfig:
                 raise ConfigError(f"guard {n} must be a finite number >= 0, got {v}")
 
 
-def _interval(c: float, a: float, b: float) -> tuple[float, float] | None:
-    """``{ν : ν c + |ν| a <= b}`` as (lo, hi), or None if empty (a >= 0)."""
+@kernel
+def _interval(c: float, a: float, b: float) -> tuple[bool, float, float]:
+    """``{ν : ν c + |ν| a <= b}`` as (non-empty, lo, hi) (a >= 0)."""
     inf = math.inf
     if b >= 0.0:
         hi = b / (c + a) if c + a > 0.0 else inf
         lo = b / (c - a) if c - a < 0.0 else -inf
-        return (lo, hi)
+        return True, lo, hi
     if c + a < 0.0:
-        return (b / (c + a), inf)
+        return True, b / (c + a), inf
     if c - a > 0.0:
-        return (-inf, b / (c - a))
-    return None
+        return True, -inf, b / (c - a)
+    return False, 0.0, 0.0
+
+
+@kernel
+def guard_kernel(
+    v: float,
+    omega: float,
+    theta: float,
+    px: float,
+    py: float,
+    points: NDArray[np.float64],
+    distances: NDArray[np.float64],
+    velocities: NDArray[np.float64],
+    r: float,
+    dt: float,
+    v_limit: float,
+    enabled: bool,
+    rate: float,
+    forward_bound: float,
+    lateral_bound: float,
+    angular_bound: float,
+    noise_bound: float,
+    binding: NDArray[np.int64],
+) -> tuple[float, int]:
+    """The guarded forward speed and the pieces that bind it (the module's barrier condition).
+
+    Parameters
+    ----------
+    v, omega : float
+        Nominal command, m/s and rad/s.
+    theta : float
+        Heading, rad.
+    px, py : float
+        Robot position, m.
+    points : ndarray, shape (n, 2)
+        Detected closest points, m, nearest first.
+    distances : ndarray, shape (n,)
+        Their distances, m.
+    velocities : ndarray, shape (n, 2)
+        Their pieces' velocities, m/s (zeros: static).
+    r : float
+        Avoidance radius, m.
+    dt : float
+        Control period, s.
+    v_limit : float
+        Largest admissible |ν|, m/s.
+    enabled, rate, forward_bound, lateral_bound, angular_bound, noise_bound
+        :class:`GuardConfig`'s fields.
+    binding : ndarray of int64, shape (>= n,)
+        Filled with the indices of the detections whose admissible interval excludes ``v``.
+
+    Returns
+    -------
+    speed : float
+        The forward speed closest to ``v`` that keeps every piece's condition, m/s; when no
+        speed does, the one with the smallest worst-case violation.
+    n_binding : int
+        How many entries of ``binding`` are filled.
+    """
+    n = distances.shape[0]
+    if not enabled or n == 0:
+        return v, 0
+    gamma = min(1.0, rate * dt)
+    ch, sh = math.cos(theta), math.sin(theta)
+    eta = noise_bound
+    a0 = (abs(omega) + angular_bound) * dt / 2.0
+    lo, hi = -v_limit, v_limit
+    rows = np.empty((n, 3))
+    m = 0
+    nb = 0
+    feasible = True
+    for i in range(n):
+        d = distances[i]
+        if d <= 0.0:
+            continue
+        c = ((points[i, 0] - px) * ch + (points[i, 1] - py) * sh) / d  # cos θ_o
+        a = a0 + eta / max(d, eta) if eta > 0 else a0
+        e = forward_bound * (abs(c) + a) + lateral_bound
+        b = gamma * (d - r - eta) / dt - e
+        vx, vy = velocities[i, 0], velocities[i, 1]
+        if vx or vy:  # a moving piece: its tangent half-plane closes in at n · v_o
+            b -= ((px - points[i, 0]) * vx + (py - points[i, 1]) * vy) / d
+        rows[m, 0], rows[m, 1], rows[m, 2] = c, a, b
+        m += 1
+        if v * c + abs(v) * a > b:
+            binding[nb] = i
+            nb += 1
+        ok, ilo, ihi = _interval(c, a, b)
+        if not ok:
+            feasible = False
+            continue
+        lo, hi = max(lo, ilo), min(hi, ihi)
+    if feasible and lo <= hi:
+        return min(max(v, lo), hi), nb
+    # no admissible speed: the candidate with the smallest worst violation (first of ties)
+    best, best_worst = 0.0, math.inf
+    for j in range(5):
+        u = (0.0, -v_limit, v_limit, lo, hi)[j]
+        if j >= 3 and not (-v_limit <= u <= v_limit):
+            continue
+        worst = -math.inf
+        for k in range(m):
+            worst = max(worst, u * rows[k, 0] + abs(u) * rows[k, 1] - rows[k, 2])
+        if worst < best_worst:
+            best, best_worst = u, worst
+    return best, nb
 
 
 class GuardOutcome(NamedTuple):
@@ -101,6 +211,22 @@ class GuardOutcome(NamedTuple):
 
     speed: float
     binding: tuple[int, ...]
+
+
+def detection_arrays(
+    detections: Sequence[Detection],
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Points (n, 2) m, distances (n,) m and velocities (n, 2) m/s of planar detections."""
+    n = len(detections)
+    points = np.empty((n, 2))
+    distances = np.empty(n)
+    velocities = np.zeros((n, 2))
+    for i, det in enumerate(detections):
+        points[i, 0], points[i, 1] = det.point[0], det.point[1]
+        distances[i] = det.distance
+        vo = det.velocity
+        velocities[i, 0], velocities[i, 1] = vo[0], vo[1]
+    return points, distances, velocities
 
 
 def guard_check(
@@ -125,41 +251,16 @@ def guard_check(
     """
     if not config.enabled or not detections:
         return GuardOutcome(v, ())
-    gamma = min(1.0, config.rate * dt)
-    ch, sh = math.cos(theta), math.sin(theta)
-    eta = config.noise_bound
-    a0 = (abs(omega) + config.angular_bound) * dt / 2.0
-    lo, hi = -v_limit, v_limit
-    rows: list[tuple[float, float, float]] = []
-    binding: list[int] = []
-    feasible = True
-    for i, det in enumerate(detections):
-        d = det.distance
-        if d <= 0.0:
-            continue
-        c = ((det.point[0] - p[0]) * ch + (det.point[1] - p[1]) * sh) / d  # cos θ_o
-        a = a0 + eta / max(d, eta) if eta > 0 else a0
-        e = config.forward_bound * (abs(c) + a) + config.lateral_bound
-        b = gamma * (d - r - eta) / dt - e
-        vo = det.velocity
-        if vo[0] or vo[1]:  # a moving piece: its tangent half-plane closes in at n · v_o
-            b -= ((p[0] - det.point[0]) * vo[0] + (p[1] - det.point[1]) * vo[1]) / d
-        rows.append((c, a, b))
-        if v * c + abs(v) * a > b:
-            binding.append(i)
-        iv = _interval(c, a, b)
-        if iv is None:
-            feasible = False
-            continue
-        lo, hi = max(lo, iv[0]), min(hi, iv[1])
-    if feasible and lo <= hi:
-        return GuardOutcome(min(max(v, lo), hi), tuple(binding))
-
-    def worst(u: float) -> float:
-        return max(u * c + abs(u) * a - b for c, a, b in rows)
-
-    candidates = [0.0, -v_limit, v_limit] + [x for x in (lo, hi) if -v_limit <= x <= v_limit]
-    return GuardOutcome(min(candidates, key=worst), tuple(binding))
+    points, distances, velocities = detection_arrays(detections)
+    binding = np.empty(len(detections), dtype=np.int64)
+    c = config
+    speed, nb = guard_kernel(
+        float(v), float(omega), float(theta), float(p[0]), float(p[1]),
+        points, distances, velocities, float(r), float(dt), float(v_limit),
+        c.enabled, c.rate, c.forward_bound, c.lateral_bound, c.angular_bound, c.noise_bound,
+        binding,
+    )  # fmt: skip
+    return GuardOutcome(float(speed), tuple(int(i) for i in binding[:nb]))
 
 
 def guard_speed(

@@ -13,6 +13,7 @@ from typing import Protocol
 
 from navstack.control.saturation import sigma
 from navstack.errors import ConfigError
+from navstack.kernels.jit import kernel
 from navstack.registry import Registry
 
 Error = tuple[float, float, float]
@@ -20,7 +21,13 @@ Error = tuple[float, float, float]
 
 def lyapunov(eps: Error, ky: float) -> float:
     """V(ε) = ½(ε_x² + ε_y²) + (1 - cos ε_θ)/k_y (2.17), m²."""
-    return 0.5 * (eps[0] ** 2 + eps[1] ** 2) + (1.0 - math.cos(eps[2])) / ky
+    return float(lyapunov_value(float(eps[0]), float(eps[1]), float(eps[2]), float(ky)))
+
+
+@kernel
+def lyapunov_value(ex: float, ey: float, et: float, ky: float) -> float:
+    """V(ε) of (2.17) for ε = (ε_x m, ε_y m, ε_θ rad), m²."""
+    return 0.5 * (ex * ex + ey * ey) + (1.0 - math.cos(et)) / ky
 
 
 def lyapunov_rate(
@@ -40,8 +47,61 @@ def lyapunov_rate(
     return ex * dex + ey * dey + math.sin(et) * det / ky
 
 
+@kernel
 def _sgn(x: float) -> float:
-    return (x > 0) - (x < 0)
+    return float((x > 0) - (x < 0))
+
+
+@kernel
+def sensor_noise_command(
+    ex: float,
+    ey: float,
+    et: float,
+    nu_d: float,
+    omega_d: float,
+    kx: float,
+    ky: float,
+    ktheta: float,
+    alpha: float,
+    lam: float,
+    v_max: float,
+    omega_max: float,
+) -> tuple[float, float]:
+    """(2.19), then the cut-off of section 3.1: (ν m/s, ω rad/s) (gains as
+    :class:`SensorNoiseGains`)."""
+    a2 = alpha * alpha
+    ey2 = ey * ey / (lam * lam)
+    # (2.19)
+    v = kx * ex + nu_d * math.cos(et) + a2 / lam * ex + a2 * _sgn(ex) * ey2
+    st = math.sin(et)
+    w = omega_d + nu_d * ky * ey + (ktheta + a2 / lam) * st + ky * a2 * ey2 * _sgn(st)
+    return (min(max(v, -v_max), v_max), min(max(w, -omega_max), omega_max))
+
+
+@kernel
+def saturation_command(
+    ex: float,
+    ey: float,
+    et: float,
+    nu_d: float,
+    omega_d: float,
+    kx: float,
+    ky: float,
+    ktheta: float,
+    alpha: float,
+    c1: float,
+    c2: float,
+    v_max: float,
+    omega_max: float,
+) -> tuple[float, float]:
+    """(2.25) with the sign kept in the robust terms: (ν m/s, ω rad/s) (gains as
+    :class:`SaturationGains`)."""
+    a = alpha
+    st = math.sin(et)
+    vff = v_max * sigma(nu_d)
+    v = kx * sigma(ex) + vff * math.cos(et) + a * a * ex / (a * abs(ex) + c1)
+    w = omega_max * sigma(omega_d) + vff * ky * ey + ktheta * st + a * a * st / (a * abs(st) + c2)
+    return (v, w)
 
 
 class TrackingLaw(Protocol):
@@ -137,14 +197,11 @@ class SensorNoiseLaw:
     def command(self, eps: Error, nu_d: float, omega_d: float) -> tuple[float, float]:
         """(2.19), then the cut-off of section 3.1."""
         g = self.gains
-        ex, ey, et = eps
-        a2 = g.alpha * g.alpha
-        ey2 = ey * ey / (g.lam * g.lam)
-        # (2.19)
-        v = g.kx * ex + nu_d * math.cos(et) + a2 / g.lam * ex + a2 * _sgn(ex) * ey2
-        st = math.sin(et)
-        w = omega_d + nu_d * g.ky * ey + (g.ktheta + a2 / g.lam) * st + g.ky * a2 * ey2 * _sgn(st)
-        return (min(max(v, -g.v_max), g.v_max), min(max(w, -g.omega_max), g.omega_max))
+        v, w = sensor_noise_command(
+            float(eps[0]), float(eps[1]), float(eps[2]), float(nu_d), float(omega_d),
+            g.kx, g.ky, g.ktheta, g.alpha, g.lam, g.v_max, g.omega_max,
+        )  # fmt: skip
+        return (float(v), float(w))
 
 
 class SaturationLaw:
@@ -169,18 +226,11 @@ class SaturationLaw:
     def command(self, eps: Error, nu_d: float, omega_d: float) -> tuple[float, float]:
         """(2.25) with the sign kept in the robust terms."""
         g = self.gains
-        ex, ey, et = eps
-        a = g.alpha
-        st = math.sin(et)
-        vff = g.v_max * sigma(nu_d)
-        v = g.kx * sigma(ex) + vff * math.cos(et) + a * a * ex / (a * abs(ex) + g.c1)
-        w = (
-            g.omega_max * sigma(omega_d)
-            + vff * g.ky * ey
-            + g.ktheta * st
-            + a * a * st / (a * abs(st) + g.c2)
-        )
-        return (v, w)
+        v, w = saturation_command(
+            float(eps[0]), float(eps[1]), float(eps[2]), float(nu_d), float(omega_d),
+            g.kx, g.ky, g.ktheta, g.alpha, g.c1, g.c2, g.v_max, g.omega_max,
+        )  # fmt: skip
+        return (float(v), float(w))
 
 
 LAWS: Registry[TrackingLaw] = Registry("law")

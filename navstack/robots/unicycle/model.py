@@ -1,4 +1,7 @@
-"""Kinematic unicycle, thesis (2.1), with bounded body-frame velocity disturbance."""
+"""Kinematic unicycle, thesis (2.1), with bounded body-frame velocity disturbance.
+
+``wrap_angle`` is :func:`navstack.kernels.scalar.wrap_angle`, re-exported.
+"""
 
 from __future__ import annotations
 
@@ -10,6 +13,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.kernels.jit import kernel
+from navstack.kernels.scalar import wrap_angle
 
 
 class UnicycleState(NamedTuple):
@@ -92,10 +97,20 @@ class UnicycleConfig:
                 raise ConfigError(f"{name} must be a positive finite number, got {v}")
 
 
-def wrap_angle(a: float) -> float:
-    """``a`` wrapped to (-π, π], rad."""
-    w = math.remainder(a, 2.0 * math.pi)
-    return math.pi if w == -math.pi else w
+@kernel
+def se2_pose(
+    x: float, y: float, theta: float, v_forward: float, v_lateral: float, omega: float, dt: float
+) -> tuple[float, float, float]:
+    """:func:`se2_step` on floats: the pose ``(x m, y m, θ rad)`` after ``dt`` s."""
+    phi = omega * dt
+    if abs(phi) > 1e-6:
+        s, c1 = math.sin(phi) / phi, (1.0 - math.cos(phi)) / phi
+    else:  # series of sin(phi)/phi and (1 - cos(phi))/phi
+        s, c1 = 1.0 - phi * phi / 6.0, phi / 2.0 - math.pow(phi, 3.0) / 24.0
+    bx = (v_forward * s - v_lateral * c1) * dt
+    by = (v_forward * c1 + v_lateral * s) * dt
+    ct, st = math.cos(theta), math.sin(theta)
+    return x + ct * bx - st * by, y + st * bx + ct * by, wrap_angle(theta + phi)
 
 
 def se2_step(
@@ -119,17 +134,11 @@ def se2_step(
     UnicycleState
         Pose at the end; the path in between is a circular arc (a line when ``omega = 0``).
     """
-    phi = omega * dt
-    if abs(phi) > 1e-6:
-        s, c1 = math.sin(phi) / phi, (1.0 - math.cos(phi)) / phi
-    else:  # series of sin(phi)/phi and (1 - cos(phi))/phi
-        s, c1 = 1.0 - phi * phi / 6.0, phi / 2.0 - phi**3 / 24.0
-    bx = (v_forward * s - v_lateral * c1) * dt
-    by = (v_forward * c1 + v_lateral * s) * dt
-    ct, st = math.cos(state.theta), math.sin(state.theta)
-    return UnicycleState(
-        state.x + ct * bx - st * by, state.y + st * bx + ct * by, wrap_angle(state.theta + phi)
-    )
+    x, y, th = se2_pose(
+        float(state.x), float(state.y), float(state.theta),
+        float(v_forward), float(v_lateral), float(omega), float(dt),
+    )  # fmt: skip
+    return UnicycleState(x, y, th)
 
 
 class Unicycle:

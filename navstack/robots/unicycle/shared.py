@@ -29,7 +29,7 @@ Decisions where the thesis is loose (each tested in
   tested against every sensed piece, not only the active ones (in a corridor as wide as the
   band, ``2 (r + hysteresis)``, it otherwise led back down the corridor past the wall behind).
 - **Recovery** (mode ``"blocked"``; beyond the thesis, issue 14). When no tangent is free the
-  robot takes the free heading nearest the goal direction (:meth:`SharedController._free_direction`:
+  robot takes the free heading nearest the goal direction (``shared_kernel._free_direction``:
   room measured on the guard's own tangent-plane bound, every 10°): it turns in place toward
   the side with room, or backs out the way it came when only that is free. On the chosen
   side, a heading with ``STEP_ROOM`` of the full room is enough for a step when none has it
@@ -67,6 +67,9 @@ Decisions where the thesis is loose (each tested in
   ``escape_angle`` at ``d_o = r``), giving back the room the guard needs.
 - **Between ticks.** :func:`~navstack.robots.unicycle.guard.guard_speed` bounds the forward speed so
   that no point of the arc driven during the tick enters the avoidance region.
+- **Compiled.** :meth:`SharedController.step` packs the detections into arrays and runs
+  :func:`navstack.robots.unicycle.shared_kernel.shared_step`, the one implementation of these
+  rules (the laws, vectors, guard and closing-speed kernels it calls live in their modules).
 - **Moving obstacles** (an extension; the thesis assumes static ones). The switch and the
   avoidance law see each approaching detection advanced along the line of sight by its
   closing speed times ``closing_horizon`` (:func:`navstack.robots.unicycle.closing.advance`); the
@@ -82,44 +85,39 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Literal, NamedTuple
 
+import numpy as np
+from numpy.typing import NDArray
+
 from navstack.errors import ConfigError
-from navstack.robots.unicycle.closing import advance, check_horizon
-from navstack.robots.unicycle.guard import GuardConfig, guard_check
-from navstack.robots.unicycle.laws import TrackingLaw, lyapunov
-from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState, wrap_angle
-from navstack.robots.unicycle.vectors import (
-    Vec2,
-    heading_unsafe,
-    null_space_projection,
-    obstacle_vector,
-    project,
-    safe_vector,
-    tracking_error,
-    unified_vector,
+from navstack.robots.unicycle import shared_kernel as sk
+from navstack.robots.unicycle.closing import check_horizon
+from navstack.robots.unicycle.guard import GuardConfig
+from navstack.robots.unicycle.laws import SaturationLaw, SensorNoiseLaw, TrackingLaw
+from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState
+from navstack.robots.unicycle.shared_kernel import (
+    AMBIGUOUS,
+    ESCAPE_HEADINGS,
+    HANDOVER_HOLD,
+    MOVER_SPEED,
+    SIDE_MEMORY,
+    STEP_ROOM,
 )
+from navstack.robots.unicycle.vectors import Vec2
 from navstack.sensors.range_sensor import Detection
 
-MOVER_SPEED = 0.05
-"""Speed of a detected piece along its tangent, m/s, above which the avoidance side is chosen
-to pass behind it."""
-
-AMBIGUOUS = 0.5
-"""|N_L ∇φ_s| / |∇φ_s| below which (the goal within 30° of the obstacle normal) the side of
-(2.8) is taken as ambiguous and last tick's direction is kept."""
-
-ESCAPE_HEADINGS = 36
-"""Headings tried by the blocked mode's free-direction search (every 10°)."""
-
-STEP_ROOM = 0.5
-"""Fraction of ``r + hysteresis`` of room that is enough for a step on the chosen side in the
-blocked mode's search when no heading there has the full room (a passage about
-``2 (r + hysteresis)`` wide has none at its corners)."""
-
-SIDE_MEMORY = 4
-"""Primary pieces whose avoidance side is remembered during a spell of avoidance."""
-
-HANDOVER_HOLD = 1e-6
-"""Guard cut, m/s, above which avoidance entered by the guard hand-over is kept."""
+__all__ = [
+    "AMBIGUOUS",
+    "ESCAPE_HEADINGS",
+    "HANDOVER_HOLD",
+    "MOVER_SPEED",
+    "SIDE_MEMORY",
+    "STEP_ROOM",
+    "ControlInfo",
+    "ControllerMemory",
+    "SharedController",
+    "SharedControllerConfig",
+    "controller_params",
+]
 
 FeedForward = Literal["goal", "target", "none"]
 SwitchExit = Literal["goal_clear", "literal"]
@@ -205,41 +203,48 @@ class SharedControllerConfig:
             )
 
 
+_NO_SIDES = np.full((SIDE_MEMORY, 2), -1, dtype=np.int64)
+_NO_KEYS = np.empty(0, dtype=np.int64)
+
+
 class ControllerMemory(NamedTuple):
     """What the controller carries from one tick to the next (returned, never hidden).
+
+    Pieces are named by the controller's integer key for ``(obstacle_id, piece)``
+    (:meth:`SharedController.piece_of` turns one back).
 
     Attributes
     ----------
     zeta : int
         Mode of the previous tick: 0 tracking (safe), 1 avoidance (unsafe).
-    theta_d : float or None
-        Desired angle of the previous tick, rad.
-    goal : tuple of float or None
-        Goal of the previous tick, m.
-    target : tuple of float or None
-        Virtual target p_d of the previous tick, m.
-    primary : tuple of (str, int) or None
-        Obstacle piece that set N_L in the previous tick's avoidance.
+    theta_d : float
+        Desired angle of the previous tick, rad (NaN before the first tick).
+    goal : tuple of float
+        Goal of the previous tick, m (NaN before the first tick).
+    target : tuple of float
+        Virtual target p_d of the previous tick, m (NaN before the first tick).
+    primary : int
+        Key of the piece that set N_L in the previous tick's avoidance (-1: none).
     side : int
         Which way round ``primary`` the robot went: +1 counter-clockwise, -1 clockwise.
-    escape : float or None
-        Direction of the previous tick's blocked-mode escape, rad (None when not blocked).
-    sides : tuple of ((str, int), int)
-        The side taken round each of the last ``SIDE_MEMORY`` primary pieces of this spell of
-        avoidance, most recent first (empty in tracking).
-    active : tuple of (str, int)
-        The pieces active in the previous tick's avoidance (empty in tracking).
+    escape : float
+        Direction of the previous tick's blocked-mode escape, rad (NaN when not blocked).
+    sides : ndarray of int64, shape (SIDE_MEMORY, 2)
+        ``(key, side)`` taken round each of the last ``SIDE_MEMORY`` primary pieces of this
+        spell of avoidance, most recent first (key -1: empty; all empty in tracking).
+    active : ndarray of int64, shape (k,)
+        Keys of the pieces active in the previous tick's avoidance (empty in tracking).
     """
 
     zeta: int = 0
-    theta_d: float | None = None
-    goal: Vec2 | None = None
-    target: Vec2 | None = None
-    primary: tuple[str, int] | None = None
+    theta_d: float = math.nan
+    goal: Vec2 = (math.nan, math.nan)
+    target: Vec2 = (math.nan, math.nan)
+    primary: int = -1
     side: int = 0
-    escape: float | None = None
-    sides: tuple[tuple[tuple[str, int], int], ...] = ()
-    active: tuple[tuple[str, int], ...] = ()
+    escape: float = math.nan
+    sides: NDArray[np.int64] = _NO_SIDES
+    active: NDArray[np.int64] = _NO_KEYS
 
 
 class ControlInfo(NamedTuple):
@@ -276,198 +281,103 @@ class ControlInfo(NamedTuple):
     obstacle_id: str | None
 
 
-class _Command(NamedTuple):
-    """One candidate command of a tick: the guarded (ν, ω) and what led to it."""
+_MODES: tuple[Mode, Mode, Mode] = ("tracking", "avoidance", "blocked")
+_FEEDFORWARD = {"goal": sk.FF_GOAL, "target": sk.FF_TARGET, "none": sk.FF_NONE}
 
-    v: float
-    w: float
-    v_nominal: float
-    eps: tuple[float, float, float]
-    target: Vec2
-    theta_d: float
-    nu_d: float
-    omega_d: float
-    cut: float  # |ν_nominal - ν_guarded|, m/s
-    binding: tuple[int, ...]  # indices of the sensed pieces that bind the guard
+
+def controller_params(law: TrackingLaw, config: SharedControllerConfig) -> NDArray[np.float64]:
+    """The settings array the compiled tick reads (layout: ``shared_kernel.P_*``).
+
+    Parameters
+    ----------
+    law : TrackingLaw
+        :class:`~navstack.robots.unicycle.laws.SensorNoiseLaw` or
+        :class:`~navstack.robots.unicycle.laws.SaturationLaw` (the compiled laws).
+    config : SharedControllerConfig
+        The controller's settings.
+
+    Returns
+    -------
+    ndarray, shape (shared_kernel.N_PARAMS,)
+
+    Raises
+    ------
+    ConfigError
+        For a law the compiled tick does not have.
+    """
+    cp = np.zeros(sk.N_PARAMS)
+    c, g = config, config.guard
+    cp[sk.P_RADIUS], cp[sk.P_HYSTERESIS] = c.radius, c.hysteresis
+    cp[sk.P_MIN_LOOKAHEAD], cp[sk.P_ESCAPE_ANGLE] = c.min_lookahead, c.escape_angle
+    cp[sk.P_FEEDFORWARD] = _FEEDFORWARD[c.feedforward]
+    cp[sk.P_LITERAL_EXIT] = 1.0 if c.switch_exit == "literal" else 0.0
+    cp[sk.P_V_LIMIT], cp[sk.P_OMEGA_LIMIT] = c.v_limit, c.omega_limit
+    cp[sk.P_GOAL_JUMP], cp[sk.P_HORIZON] = c.goal_jump, c.closing_horizon
+    cp[sk.P_HANDOVER], cp[sk.P_HANDOVER_CUT] = float(c.handover), c.handover_cut
+    cp[sk.P_GUARD_ENABLED], cp[sk.P_GUARD_RATE] = float(g.enabled), g.rate
+    cp[sk.P_GUARD_FORWARD], cp[sk.P_GUARD_LATERAL] = g.forward_bound, g.lateral_bound
+    cp[sk.P_GUARD_ANGULAR], cp[sk.P_GUARD_NOISE] = g.angular_bound, g.noise_bound
+    if isinstance(law, SensorNoiseLaw):
+        n = law.gains
+        cp[sk.P_LAW], cp[sk.P_LAM_C1] = sk.LAW_SENSOR_NOISE, n.lam
+        gains = (n.kx, n.ky, n.ktheta, n.alpha, n.v_max, n.omega_max)
+    elif isinstance(law, SaturationLaw):
+        s = law.gains
+        cp[sk.P_LAW], cp[sk.P_LAM_C1], cp[sk.P_C2] = sk.LAW_SATURATION, s.c1, s.c2
+        gains = (s.kx, s.ky, s.ktheta, s.alpha, s.v_max, s.omega_max)
+    else:
+        raise ConfigError(
+            f"the shared controller's compiled tick has the laws sensor_noise and saturation, "
+            f"not {type(law).__name__}"
+        )
+    cp[sk.P_KX], cp[sk.P_KY], cp[sk.P_KTHETA], cp[sk.P_ALPHA] = gains[:4]
+    cp[sk.P_V_MAX], cp[sk.P_OMEGA_MAX] = gains[4:]
+    return cp
 
 
 class SharedController:
     """Switching shared controller: tracks the goal while safe, avoids when not.
 
+    Each tick runs :func:`navstack.robots.unicycle.shared_kernel.shared_step` (compiled); the
+    rules are in the module docstring.
+
     Parameters
     ----------
     law : TrackingLaw
-        The control law, e.g. :class:`~navstack.robots.unicycle.laws.SaturationLaw`.
+        The control law: :class:`~navstack.robots.unicycle.laws.SensorNoiseLaw` or
+        :class:`~navstack.robots.unicycle.laws.SaturationLaw`.
     config : SharedControllerConfig
         Radius, switch and guard settings.
+
+    Raises
+    ------
+    ConfigError
+        For another law (the compiled tick has these two).
     """
 
     def __init__(self, law: TrackingLaw, config: SharedControllerConfig) -> None:
         self.law = law
         self.config = config
+        self.params = controller_params(law, config)
+        self._keys: dict[tuple[str, int], int] = {}
+        self._pieces: list[tuple[str, int]] = []
+        self._out = np.empty(17)
 
     def initial_memory(self) -> ControllerMemory:
         """Memory for the first tick (tracking mode, no history)."""
         return ControllerMemory()
 
-    def _avoidance_target(
-        self,
-        p: Vec2,
-        theta: float,
-        grad_s: Vec2,
-        active: list[Detection],
-        reach: float,
-        memory: ControllerMemory,
-        pieces: Sequence[Detection],
-    ) -> tuple[Vec2, Mode, str, int]:
-        """Δp in avoidance, from the nearest active piece (2.6)-(2.8) and the rules above."""
-        cfg = self.config
-        rr = cfg.radius + cfg.hysteresis
-        primary = active[0]
-        g = obstacle_vector(p, (primary.point[0], primary.point[1]))
-        proj = project(null_space_projection(g), grad_s)  # (2.8)
-        norm = math.hypot(*proj)
-        floor = min(math.hypot(*grad_s), cfg.min_lookahead)
-        d = math.hypot(*g)
-        tangent = (-g[1] / d, g[0] / d)  # counter-clockwise about the obstacle point
-        if norm > 1e-9 * max(1.0, floor):
-            u = (proj[0] / norm, proj[1] / norm)
-        else:  # head-on: the tangent nearer the heading, ties to the left
-            ch, sh = math.cos(theta), math.sin(theta)
-            side = tangent[0] * ch + tangent[1] * sh
-            if abs(side) < 1e-12:  # exactly head-on: the tangent to the left of the heading
-                side = ch * tangent[1] - sh * tangent[0]
-            u = tangent if side > 0.0 else (-tangent[0], -tangent[1])
-        length = max(norm, floor)
-        n_hat = (g[0] / d, g[1] / d)
-        # only pieces within r + hysteresis of the tangent's next r + hysteresis metres block
-        # it: a farther piece becomes the primary one itself when the robot gets there
-        horizon = min(reach, rr)
-        ccw = 1 if u[0] * tangent[0] + u[1] * tangent[1] > 0 else -1
-        order = [(u, ccw), ((-u[0], -u[1]), -ccw)]
-        prev = memory.target if memory.zeta == 1 else None
-        kept = dict(memory.sides).get((primary.obstacle_id, primary.piece), 0)
-        vo = primary.velocity
-        v_tan = vo[0] * u[0] + vo[1] * u[1]  # the piece's own speed along the chosen tangent
-        if abs(v_tan) > MOVER_SPEED:
-            # a moving piece (beyond the thesis): pass behind it, the tangent against its motion
-            if v_tan > 0.0:
-                order.reverse()
-        elif kept:
-            # keep going round the way we went round this piece: no flip-flopping, also when
-            # another piece was the nearest active one for a tick or two in between
-            if kept == -ccw:
-                order.reverse()
-        elif (
-            prev is not None
-            and norm < AMBIGUOUS * math.hypot(*grad_s)
-            and (prev[0] - p[0]) * u[0] + (prev[1] - p[1]) * u[1] < 0.0
-        ):
-            # nearly head-on at a new primary piece (two pieces meeting at a corner take turns
-            # as the nearest): keep the direction of last tick's avoidance target
-            order.reverse()
-        key0 = (primary.obstacle_id, primary.piece)
-        behind = [o for o in pieces if (o.obstacle_id, o.piece) != key0]
-        for k, (tan, side) in enumerate(order):
-            cand = self._tilt(tan, n_hat, d - cfg.radius)
-            heading = math.atan2(cand[1], cand[0])
-            # the chosen side looks where the switch looked (the active pieces); turning back
-            # the other way heads where it did not, so that tangent is tested against every
-            # sensed piece (in a corridor: the wall behind)
-            if not any(
-                heading_unsafe(p, heading, (o.point[0], o.point[1]), rr, horizon)
-                for o in (active[1:] if k == 0 else behind)
-            ):
-                return (length * cand[0], length * cand[1]), "avoidance", primary.obstacle_id, side
-            if k == 0:
-                # the chosen side's tangent is blocked: before turning back the other way, a
-                # free heading on the chosen side (a corner: step on into the opening first)
-                e = self._free_direction(p, grad_s, pieces, memory.escape, around=heading)
-                if e is not None:
-                    u_e = (math.cos(e), math.sin(e))
-                    return (floor * u_e[0], floor * u_e[1]), "blocked", primary.obstacle_id, side
-        e = self._free_direction(p, grad_s, pieces, memory.escape)
-        e = e if e is not None else math.atan2(grad_s[1], grad_s[0])
-        return (floor * math.cos(e), floor * math.sin(e)), "blocked", primary.obstacle_id, 0
+    def key_of(self, obstacle_id: str, piece: int) -> int:
+        """The integer key the controller names ``(obstacle_id, piece)`` by (made on first use)."""
+        k = self._keys.get((obstacle_id, piece))
+        if k is None:
+            k = self._keys[(obstacle_id, piece)] = len(self._pieces)
+            self._pieces.append((obstacle_id, piece))
+        return k
 
-    def _free_direction(
-        self,
-        p: Vec2,
-        grad_s: Vec2,
-        pieces: Sequence[Detection],
-        previous: float | None,
-        around: float | None = None,
-    ) -> float | None:
-        """Heading of the blocked-mode escape, rad (beyond the thesis; issue 14).
-
-        ``room(u)`` is how far the robot can drive along the unit vector ``u`` before its
-        tangent-plane bound on any sensed convex piece reaches r: with ``n_i`` the piece's
-        outward normal, ``d_i + s n_i·u >= r`` for ``s <= (d_i - r) / max(-n_i·u, 0)`` (the
-        guard's own bound, so the true clearance is at least that). Of ``ESCAPE_HEADINGS``
-        evenly spaced headings, those with ``room >= r + hysteresis`` are free; the free one
-        nearest the goal direction is taken (turning in place toward the side with room, or
-        backing out the way the robot came when only that is free); with none free, the one
-        with the most room. The previous escape is kept while it is still free, so the robot
-        does not dither between two openings. With ``around`` (a heading, rad) only headings
-        within 90° of it count; when none of them is free, the one nearest the goal direction
-        with ``room >= STEP_ROOM (r + hysteresis)`` is taken (a step on that side), and None is
-        returned when there is none.
-        """
-        cfg = self.config
-        need = cfg.radius + cfg.hysteresis
-        rows = [
-            ((p[0] - o.point[0]) / o.distance, (p[1] - o.point[1]) / o.distance, o.distance)
-            for o in pieces
-            if o.distance > 0.0
-        ]
-
-        def room(h: float) -> float:
-            c, s = math.cos(h), math.sin(h)
-            out = math.inf
-            for nx, ny, d in rows:
-                k = -(nx * c + ny * s)
-                if k > 0.0:
-                    out = min(out, max(d - cfg.radius, 0.0) / k)
-            return out
-
-        def allowed(h: float) -> bool:
-            return around is None or math.cos(h - around) > 0.0
-
-        if previous is not None and allowed(previous) and room(previous) >= need:
-            return previous
-        goal_h = math.atan2(grad_s[1], grad_s[0]) if (grad_s[0] or grad_s[1]) else 0.0
-        best: float | None = None
-        best_key = (-math.inf, -math.inf)
-        for j in range(ESCAPE_HEADINGS):
-            h = wrap_angle(goal_h + 2.0 * math.pi * j / ESCAPE_HEADINGS)
-            if not allowed(h):
-                continue
-            free = room(h)
-            if free >= need:
-                key = (2.0, math.cos(h - goal_h))
-            elif around is not None and free >= STEP_ROOM * need:
-                key = (1.0, math.cos(h - goal_h))  # a step on the chosen side (see above)
-            else:
-                key = (0.0, free)
-            if key > best_key:
-                best, best_key = h, key
-        if around is not None and best_key[0] < 1.0:
-            return None
-        return best
-
-    def _tilt(self, u: Vec2, n: Vec2, h: float) -> Vec2:
-        """Tangent ``u`` turned toward the outward normal ``n`` when clearance ``h`` is small.
-
-        Inside the band ``r <= d_o < r + hysteresis`` the direction turns outward by up to
-        ``escape_angle`` (at ``d_o = r``); outside it the pure tangent of (2.8) is kept. A
-        robot the guard has slowed at the boundary thereby regains room to move.
-        """
-        band = self.config.hysteresis
-        if band <= 0.0 or h >= band:
-            return u
-        beta = self.config.escape_angle * min(1.0, (band - h) / band)
-        cb, sb = math.cos(beta), math.sin(beta)
-        return (cb * u[0] + sb * n[0], cb * u[1] + sb * n[1])
+    def piece_of(self, key: int) -> tuple[str, int]:
+        """``(obstacle_id, piece)`` of a key from :meth:`key_of` (or from the memory)."""
+        return self._pieces[key]
 
     def step(
         self,
@@ -505,183 +415,56 @@ class SharedController:
         info : ControlInfo
             ζ, V, ε and the rest, for recording.
         """
-        cfg = self.config
-        p: Vec2 = (state.x, state.y)
-        theta = state.theta
-        sensed = detections  # the guard's: true pieces (it accounts for their motion itself)
-        detections = advance(p, detections, cfg.closing_horizon)  # moving obstacles only
-        pg: Vec2 = (float(goal[0]), float(goal[1]))
-        grad_s = safe_vector(p, pg)  # (2.5)
-        reach = math.hypot(*grad_s)
-        theta_g = math.atan2(grad_s[1], grad_s[0]) if reach > 0 else theta
-        r, rr = cfg.radius, cfg.radius + cfg.hysteresis
-        pts = [(det.point[0], det.point[1]) for det in detections]
-
-        # switch (2.4), with hysteresis on the way back; a piece is "active" in avoidance when
-        # either heading comes within r + hysteresis of it
-        def active_flags() -> list[bool]:
-            return [
-                heading_unsafe(p, theta, q, rr, reach) or heading_unsafe(p, theta_g, q, rr, reach)
-                for q in pts
-            ]
-
-        if memory.zeta == 0 or cfg.switch_exit == "literal":
-            zeta = int(any(heading_unsafe(p, theta, q, r, reach) for q in pts))
-            flags = active_flags() if zeta else []
-        else:
-            flags = active_flags()
-            zeta = int(any(flags))
-
-        mode: Mode = "tracking"
-        obstacle_id = None
-        primary_key: tuple[str, int] | None = None
-        side = 0
-        active_keys: tuple[tuple[str, int], ...] = ()
-        out: _Command | None = None
-        if not zeta:
-            out = self._command(state, grad_s, 0, pg, memory, dt, goal_velocity, sensed)
-            binding = self._handover(out, memory.zeta, p, theta_g, reach, sensed, dt)
-            if binding:
-                # guard hand-over (beyond the thesis): the tracking command would be braked, so
-                # the pieces that brake it become active and the avoidance law steers round them
-                keys = {(sensed[i].obstacle_id, sensed[i].piece) for i in binding}
-                flags = [(det.obstacle_id, det.piece) in keys for det in detections]
-                zeta = int(any(flags))
-        if zeta or out is None:
-            if memory.active:
-                # a piece active last tick stays active while either heading comes within
-                # r + 2 hysteresis of it: a heading swinging across the r + hysteresis line
-                # otherwise toggles it tick by tick (and with it the primary piece)
-                wide = rr + cfg.hysteresis
-                was = set(memory.active)
-                flags = [
-                    f
-                    or (
-                        (det.obstacle_id, det.piece) in was
-                        and (
-                            heading_unsafe(p, theta, q, wide, reach)
-                            or heading_unsafe(p, theta_g, q, wide, reach)
-                        )
-                    )
-                    for det, q, f in zip(detections, pts, flags, strict=True)
-                ]
-            active = [det for det, f in zip(detections, flags, strict=True) if f]
-            grad_u, mode, obstacle_id, side = self._avoidance_target(
-                p, theta, grad_s, active, reach, memory, detections
-            )
-            primary_key = (active[0].obstacle_id, active[0].piece)
-            active_keys = tuple((det.obstacle_id, det.piece) for det in active)
-            dp = unified_vector(1, grad_u, grad_s)  # (2.9)
-            out = self._command(state, dp, 1, pg, memory, dt, goal_velocity, sensed)
-        eps, target, theta_d = out.eps, out.target, out.theta_d
-        nu_d, omega_d, v_nominal = out.nu_d, out.omega_d, out.v_nominal
-        v, w = out.v, out.w
-
+        n = len(detections)
+        pts = np.empty((n, 2))
+        dist = np.empty(n)
+        vel = np.zeros((n, 2))
+        keys = np.empty(n, dtype=np.int64)
+        key_of = self.key_of
+        for i, det in enumerate(detections):
+            pt, vo = det.point, det.velocity
+            pts[i, 0], pts[i, 1], dist[i] = pt[0], pt[1], det.distance
+            vel[i, 0], vel[i, 1] = vo[0], vo[1]
+            keys[i] = key_of(det.obstacle_id, det.piece)
+        has_gv = goal_velocity is not None
+        gv = (
+            (float(goal_velocity[0]), float(goal_velocity[1]))
+            if goal_velocity is not None
+            else (0.0, 0.0)
+        )
+        gx, gy = float(goal[0]), float(goal[1])
+        out = self._out
+        sides, active = sk.shared_step(
+            self.params, float(state.x), float(state.y), float(state.theta), gx, gy,
+            has_gv, gv[0], gv[1], float(dt), pts, dist, vel, keys,
+            int(memory.zeta), float(memory.theta_d), float(memory.goal[0]),
+            float(memory.goal[1]), float(memory.target[0]), float(memory.target[1]),
+            float(memory.escape), memory.sides, memory.active, out,
+        )  # fmt: skip
+        v, w, zeta, mode = float(out[0]), float(out[1]), int(out[2]), int(out[3])
+        primary = int(out[14])
+        target = (float(out[8]), float(out[9]))
+        eps = (float(out[5]), float(out[6]), float(out[7]))
         info = ControlInfo(
             zeta,
-            mode,
-            lyapunov(eps, self.law.ky),
+            _MODES[mode],
+            float(out[4]),
             eps,
             target,
-            nu_d,
-            omega_d,
-            v_nominal,
-            obstacle_id,
+            float(out[10]),
+            float(out[11]),
+            float(out[12]),
+            self._pieces[primary][0] if primary >= 0 else None,
         )
-        escape = math.atan2(dp[1], dp[0]) if mode == "blocked" and (dp[0] or dp[1]) else None
-        sides: tuple[tuple[tuple[str, int], int], ...] = ()
-        if primary_key is not None:
-            older = tuple(e for e in memory.sides if e[0] != primary_key)
-            sides = ((primary_key, side), *older[: SIDE_MEMORY - 1])
         new_memory = ControllerMemory(
-            zeta, theta_d, pg, target, primary_key, side, escape, sides, active_keys
+            zeta,
+            float(out[13]),
+            (gx, gy),
+            target,
+            primary,
+            int(out[15]),
+            float(out[16]),
+            sides,
+            active,
         )
         return UnicycleCommand(v, w), new_memory, info
-
-    def _handover(
-        self,
-        tracked: _Command,
-        zeta_prev: int,
-        p: Vec2,
-        theta_g: float,
-        reach: float,
-        sensed: Sequence[Detection],
-        dt: float,
-    ) -> tuple[int, ...]:
-        """Indices of the sensed pieces that hand the tick over to avoidance (none: track).
-
-        Entering (previous tick tracking) needs the guard to cut the tracking command by more
-        than ``handover_cut``. Staying (previous tick avoidance) needs any cut of the tracking
-        command, or of driving straight along the goal heading at the law's speed for the
-        goal's distance: that is where the tracking law would turn the robot next, so leaving
-        while it is braked would only hand straight back (the same two headings as the
-        switch's exit test).
-        """
-        cfg = self.config
-        if not cfg.handover:
-            return ()
-        if zeta_prev == 0:
-            return tracked.binding if tracked.cut > cfg.handover_cut else ()
-        if tracked.cut > HANDOVER_HOLD:
-            return tracked.binding
-        v = min(max(self.law.command((reach, 0.0, 0.0), 0.0, 0.0)[0], -cfg.v_limit), cfg.v_limit)
-        g = guard_check(v, 0.0, theta_g, p, sensed, cfg.radius, dt, cfg.v_limit, cfg.guard)
-        return g.binding if abs(v - g.speed) > HANDOVER_HOLD else ()
-
-    def _command(
-        self,
-        state: UnicycleState,
-        dp: Vec2,
-        zeta: int,
-        goal: Vec2,
-        memory: ControllerMemory,
-        dt: float,
-        goal_velocity: Sequence[float] | None,
-        sensed: Sequence[Detection],
-    ) -> _Command:
-        """Error (2.10)-(2.11), feedforward, law and guard for target ``dp`` in mode ``zeta``."""
-        cfg = self.config
-        p: Vec2 = (state.x, state.y)
-        target: Vec2 = (p[0] + dp[0], p[1] + dp[1])  # (2.10)
-        eps = tracking_error(state.theta, dp)  # (2.11)
-        theta_d = wrap_angle(state.theta + eps[2])
-        nu_d, omega_d = self._feedforward(memory, zeta, goal, target, theta_d, dt, goal_velocity)
-        v, w = self.law.command(eps, nu_d, omega_d)
-        v = min(max(v, -cfg.v_limit), cfg.v_limit)
-        w = min(max(w, -cfg.omega_limit), cfg.omega_limit)
-        g = guard_check(v, w, state.theta, p, sensed, cfg.radius, dt, cfg.v_limit, cfg.guard)
-        return _Command(
-            g.speed, w, v, eps, target, theta_d, nu_d, omega_d, abs(v - g.speed), g.binding
-        )
-
-    def _feedforward(
-        self,
-        memory: ControllerMemory,
-        zeta: int,
-        goal: Vec2,
-        target: Vec2,
-        theta_d: float,
-        dt: float,
-        goal_velocity: Sequence[float] | None,
-    ) -> tuple[float, float]:
-        """(ν_d, ω_d) of (2.13) by the configured rule."""
-        cfg = self.config
-        if cfg.feedforward == "none":
-            return 0.0, 0.0
-        ct, st = math.cos(theta_d), math.sin(theta_d)
-        if memory.goal is None or memory.theta_d is None or memory.zeta != zeta:
-            return 0.0, 0.0
-        jumped = math.dist(goal, memory.goal) > cfg.goal_jump
-        if jumped:
-            return 0.0, 0.0
-        if cfg.feedforward == "target":
-            prev = memory.target if memory.target is not None else target
-            vel = ((target[0] - prev[0]) / dt, (target[1] - prev[1]) / dt)
-        elif goal_velocity is not None:
-            vel = (float(goal_velocity[0]), float(goal_velocity[1]))
-        else:
-            vel = ((goal[0] - memory.goal[0]) / dt, (goal[1] - memory.goal[1]) / dt)
-        nu_d = vel[0] * ct + vel[1] * st
-        omega_d = wrap_angle(theta_d - memory.theta_d) / dt
-        lim = cfg.omega_limit
-        return nu_d, min(max(omega_d, -lim), lim)

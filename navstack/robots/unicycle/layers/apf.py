@@ -30,8 +30,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from navstack.kernels.scalar import wrap_angle
 from navstack.robots.unicycle.layers.geometry import check_positive, goal_info, half_planes
-from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState, wrap_angle
+from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState
 from navstack.robots.unicycle.shared import ControlInfo
 from navstack.sensors.range_sensor import Detection
 
