@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import NDArray
 
 from navstack.kernels.jit import kernel
 
@@ -98,6 +99,50 @@ def hypot2(a: float, b: float) -> float:
     if mx < _TINY:  # frexp exponent below -1023: scale up first, as CPython does
         return _DBL_MIN * _norm2(a / _DBL_MIN, b / _DBL_MIN, mx / _DBL_MIN)
     return _norm2(a, b, mx)
+
+
+@kernel
+def norm3(a: float, b: float, c: float) -> float:
+    """``sqrt(a² + b² + c²)`` exactly as CPython's ``math.hypot(a, b, c)`` (and so
+    ``math.dist`` in 3-D) computes it (finite arguments; any units)."""
+    a, b, c = abs(a), abs(b), abs(c)
+    mx = max(a, b, c)
+    if mx == 0.0:
+        return mx
+    if mx < _TINY:
+        return _DBL_MIN * norm3(a / _DBL_MIN, b / _DBL_MIN, c / _DBL_MIN)
+    _, e = math.frexp(mx)
+    scale = math.ldexp(1.0, -e)
+    csum = 1.0
+    frac1 = 0.0
+    frac2 = 0.0
+    for x in (a * scale, b * scale, c * scale):
+        hi, lo = _dl_mul(x, x)
+        s = csum + hi
+        z = s - csum
+        frac2 += hi - z
+        csum = s
+        frac1 += lo
+    h = math.sqrt(csum - 1.0 + (frac1 + frac2))
+    hi, lo = _dl_mul(-h, h)
+    s = csum + hi
+    z = s - csum
+    frac2 += hi - z
+    csum = s
+    frac1 += lo
+    x = csum - 1.0 + (frac1 + frac2)
+    h += x / (2.0 * h)
+    return h / scale
+
+
+@kernel
+def dist_rows(a: NDArray[np.float64], b: NDArray[np.float64], dim: int) -> float:
+    """``math.dist(a[:dim], b[:dim])`` bit for bit, for ``dim`` 1, 2 or 3, m."""
+    if dim == 1:
+        return abs(a[0] - b[0])
+    if dim == 2:
+        return hypot2(a[0] - b[0], a[1] - b[1])
+    return norm3(a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
 @kernel

@@ -12,7 +12,6 @@ the path, so the robot follows the plan's segments and the margin the planner ke
 
 from __future__ import annotations
 
-import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -22,6 +21,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.kernels.jit import kernel
+from navstack.kernels.scalar import dist_rows
 
 FollowMode = Literal["path", "waypoints"]
 FOLLOW_MODES: tuple[FollowMode, ...] = ("path", "waypoints")
@@ -61,8 +62,142 @@ class FollowerConfig:
                 raise ConfigError(f"follower {n} must be a positive number, got {v!r}")
 
 
+@kernel
+def _segment(cum: NDArray[np.float64], s: float) -> int:
+    """Index i of the segment [i, i + 1] holding arc length ``s`` (``n >= 2`` vertices)."""
+    i = int(np.searchsorted(cum, s, side="right")) - 1
+    return min(max(i, 0), cum.shape[0] - 2)
+
+
+@kernel
+def path_point(
+    pts: NDArray[np.float64], cum: NDArray[np.float64], s: float, out: NDArray[np.float64]
+) -> None:
+    """Write the point at arc length ``s`` (m, clamped to the path) into ``out[:dim]``.
+
+    Parameters
+    ----------
+    pts : ndarray, shape (n, dim)
+        The path's vertices, m.
+    cum : ndarray, shape (n,)
+        Arc length at each vertex, m (``cum[0] = 0``).
+    s : float
+        Arc length, m.
+    out : ndarray, shape (>= dim,)
+        Where the point goes, m.
+    """
+    n, dim = pts.shape
+    if n == 1 or s <= 0.0:
+        out[:dim] = pts[0]
+        return
+    if s >= cum[n - 1]:
+        out[:dim] = pts[n - 1]
+        return
+    i = _segment(cum, s)
+    span = cum[i + 1] - cum[i]
+    f = (s - cum[i]) / span if span > 0 else 0.0
+    for j in range(dim):
+        out[j] = pts[i, j] + f * (pts[i + 1, j] - pts[i, j])
+
+
+@kernel
+def path_project(
+    pts: NDArray[np.float64],
+    cum: NDArray[np.float64],
+    p: NDArray[np.float64],
+    start: float,
+    stop: float,
+) -> float:
+    """Arc length in ``[start, stop]`` (m) of the path point nearest ``p`` (m, shape (dim,))."""
+    n, dim = pts.shape
+    best_s, best_d = start, math.inf
+    if n == 1:
+        return start
+    at = np.empty(dim)
+    for i in range(_segment(cum, start), n - 1):
+        s0, s1 = cum[i], cum[i + 1]
+        if s0 > stop:
+            break
+        den = 0.0
+        num = 0.0
+        for j in range(dim):
+            c = pts[i + 1, j] - pts[i, j]
+            den += c * c
+            num += (p[j] - pts[i, j]) * c
+        f = num / den if den else 0.0
+        s = min(max(s0 + f * (s1 - s0), start, s0), stop, s1)
+        path_point(pts, cum, s, at)
+        d = dist_rows(at, p, dim)
+        if d < best_d:
+            best_s, best_d = s, d
+    return best_s
+
+
+@kernel
+def follow_step(
+    pts: NDArray[np.float64],
+    cum: NDArray[np.float64],
+    speed: float,
+    leash: float,
+    window: float,
+    decel: float,
+    state: NDArray[np.float64],
+    t: float,
+    p: NDArray[np.float64],
+) -> None:
+    """Move the virtual target for a robot at ``p`` (m) at time ``t`` (s) (module docstring).
+
+    ``state`` (updated in place) is ``[s, t_prev, target (dim), velocity (dim)]``: the target's
+    arc length (m), the last call's time (s; NaN before the first call), the target (m) and its
+    velocity (m/s).
+    """
+    n, dim = pts.shape
+    length = cum[n - 1]
+    dt = 0.0 if math.isnan(state[1]) else max(t - state[1], 0.0)
+    state[1] = t
+    s = state[0]
+    ahead = path_project(pts, cum, p, s, min(s + window, length))
+    s = max(s, ahead)  # the robot passed the target: it jumps to the robot's projection
+    vel = state[2 + dim : 2 + 2 * dim]
+    vel[:] = 0.0
+    if s < length:
+        here = state[2 : 2 + dim]
+        path_point(pts, cum, s, here)
+        if dist_rows(here, p, dim) <= leash:
+            v = min(speed, math.sqrt(2.0 * decel * (length - s)))
+            s = min(s + v * dt, length)
+            if s < length:
+                i = _segment(cum, s)
+                seg = dist_rows(pts[i + 1], pts[i], dim)
+                for j in range(dim):
+                    vel[j] = v * ((pts[i + 1, j] - pts[i, j]) / seg if seg > 0 else 0.0)
+    state[0] = s
+    path_point(pts, cum, s, state[2 : 2 + dim])
+
+
+@kernel
+def follow_progress(cum: NDArray[np.float64], s: float) -> int:
+    """Index of the vertex that ends the segment holding arc length ``s``."""
+    n = cum.shape[0]
+    if n == 1:
+        return 0
+    return min(max(int(np.searchsorted(cum, s, side="right")), 1), n - 1)
+
+
+@kernel
+def follow_to_go(
+    cum: NDArray[np.float64], state: NDArray[np.float64], p: NDArray[np.float64]
+) -> float:
+    """The path left after the target plus the robot's distance to it, m."""
+    dim = p.shape[0]
+    return (cum[cum.shape[0] - 1] - state[0]) + dist_rows(state[2 : 2 + dim], p, dim)
+
+
 class PathFollower:
     """A goal source that moves a virtual target along a polyline (module docstring).
+
+    Its arithmetic is the kernels above (:func:`follow_step` and the rest), which the
+    unicycle's compiled loop calls too.
 
     Parameters
     ----------
@@ -94,113 +229,70 @@ class PathFollower:
         self.path = arr
         self.config = config or FollowerConfig()
         seg = np.linalg.norm(np.diff(arr, axis=0), axis=1) if arr.shape[0] > 1 else np.zeros(0)
-        self._cum = np.concatenate([[0.0], np.cumsum(seg)])
-        self.length = float(self._cum[-1])
-        self._pts = [tuple(float(v) for v in row) for row in arr]
-        self._cl = [float(c) for c in self._cum]
+        self.cum = np.concatenate([[0.0], np.cumsum(seg)])
+        """Arc length at each vertex, m, shape (n,)."""
+        self.length = float(self.cum[-1])
         self._dim = int(arr.shape[1])
-        self._s = 0.0
-        self._t: float | None = None
-        self._target = self._pts[0]
-        self._velocity: tuple[float, ...] = (0.0,) * self._dim
+        self._pts = np.ascontiguousarray(arr)
+        self.state = np.full(2 + 2 * self._dim, 0.0)
+        """``[s, t_prev, target (dim), velocity (dim)]`` (see :func:`follow_step`)."""
+        self.state[1] = math.nan
+        self.state[2 : 2 + self._dim] = arr[0]
+        self._p = np.empty(self._dim)
 
     @property
     def final_goal(self) -> tuple[float, ...]:
         """The last vertex, m."""
-        return self._pts[-1]
+        return tuple(float(v) for v in self.path[-1])
 
     @property
     def arc(self) -> float:
         """The target's arc length along the path, m."""
-        return self._s
+        return float(self.state[0])
 
     @property
     def progress(self) -> int:
         """Index of the vertex that ends the target's segment."""
-        n = len(self._pts)
-        if n == 1:
-            return 0
-        return min(max(bisect.bisect_right(self._cl, self._s), 1), n - 1)
-
-    def _segment(self, s: float) -> int:
-        """Index i of the segment [i, i + 1] holding arc length ``s``."""
-        return min(max(bisect.bisect_right(self._cl, s) - 1, 0), len(self._pts) - 2)
-
-    def _at(self, s: float) -> tuple[float, ...]:
-        """The point at arc length ``s`` (clamped to the path), m."""
-        pts = self._pts
-        if len(pts) == 1 or s <= 0.0:
-            return pts[0]
-        if s >= self.length:
-            return pts[-1]
-        i = self._segment(s)
-        span = self._cl[i + 1] - self._cl[i]
-        f = (s - self._cl[i]) / span if span > 0 else 0.0
-        a, b = pts[i], pts[i + 1]
-        return tuple(x + f * (y - x) for x, y in zip(a, b, strict=True))
+        return int(follow_progress(self.cum, float(self.state[0])))
 
     def point(self, s: float) -> NDArray[np.float64]:
         """The point at arc length ``s`` (m, clamped to the path), shape (dim,)."""
-        return np.array(self._at(s), dtype=float)
+        out = np.empty(self._dim)
+        path_point(self._pts, self.cum, float(s), out)
+        return out
+
+    def _here(self, position: Sequence[float]) -> NDArray[np.float64]:
+        p = self._p
+        for j in range(self._dim):
+            p[j] = position[j]
+        return p
 
     def project(self, position: Sequence[float], start: float, stop: float) -> float:
         """Arc length in ``[start, stop]`` (m) of the path point nearest ``position``."""
-        pts, cl = self._pts, self._cl
-        p = tuple(float(v) for v in position[: self._dim])
-        best_s, best_d = start, math.inf
-        if len(pts) == 1:
-            return start
-        for i in range(self._segment(start), len(pts) - 1):
-            s0, s1 = cl[i], cl[i + 1]
-            if s0 > stop:
-                break
-            a, b = pts[i], pts[i + 1]
-            ab = [y - x for x, y in zip(a, b, strict=True)]
-            den = sum(c * c for c in ab)
-            f = sum((q - x) * c for q, x, c in zip(p, a, ab, strict=True)) / den if den else 0.0
-            s = min(max(s0 + f * (s1 - s0), start, s0), stop, s1)
-            d = math.dist(self._at(s), p)
-            if d < best_d:
-                best_s, best_d = s, d
-        return best_s
+        return float(
+            path_project(self._pts, self.cum, self._here(position), float(start), float(stop))
+        )
 
     def __call__(self, t: float, position: tuple[float, ...]) -> tuple[float, ...]:
         """The target for a robot at ``position`` (m) at time ``t`` (s)."""
         cfg = self.config
-        dt = 0.0 if self._t is None else max(t - self._t, 0.0)
-        self._t = t
-        s = self._s
-        ahead = self.project(position, s, min(s + cfg.window, self.length))
-        s = max(s, ahead)  # the robot passed the target: it jumps to the robot's projection
-        here = tuple(float(v) for v in position[: self._dim])
-        self._velocity = (0.0,) * self._dim
-        if s < self.length and math.dist(self._at(s), here) <= cfg.leash:
-            v = min(cfg.speed, math.sqrt(2.0 * cfg.decel * (self.length - s)))
-            s = min(s + v * dt, self.length)
-            if s < self.length:
-                self._velocity = tuple(v * c for c in self._tangent(s))
-        self._s = s
-        self._target = self._at(s)
-        return self._target
+        follow_step(
+            self._pts, self.cum, cfg.speed, cfg.leash, cfg.window, cfg.decel, self.state,
+            float(t), self._here(position),
+        )  # fmt: skip
+        return tuple(self.state[2 : 2 + self._dim].tolist())
 
     def remaining(self) -> NDArray[np.float64]:
         """The path still ahead of the target: the target, then the vertices after it, shape
         (k, dim)."""
-        i = bisect.bisect_right(self._cl, self._s)
-        return np.vstack([self.point(self._s), self.path[i:]])
+        s = float(self.state[0])
+        i = int(np.searchsorted(self.cum, s, side="right"))
+        return np.vstack([self.point(s), self.path[i:]])
 
     def goal_velocity(self) -> tuple[float, ...]:
         """The target's velocity at the last call, m/s (zero while it waits or at the end)."""
-        return self._velocity
-
-    def _tangent(self, s: float) -> tuple[float, ...]:
-        """The unit direction of the segment at arc length ``s``."""
-        i = self._segment(s)
-        a, b = self._pts[i], self._pts[i + 1]
-        n = math.dist(a, b)
-        return tuple((y - x) / n if n > 0 else 0.0 for x, y in zip(a, b, strict=True))
+        return tuple(self.state[2 + self._dim :].tolist())
 
     def distance_to_go(self, position: Sequence[float]) -> float:
         """The path left after the target plus the robot's distance to it, m."""
-        here = tuple(float(v) for v in position[: self._dim])
-        return (self.length - self._s) + math.dist(self._target, here)
+        return float(follow_to_go(self.cum, self.state, self._here(position)))

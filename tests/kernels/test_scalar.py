@@ -34,3 +34,16 @@ def test_wrap_angle_is_the_exact_remainder_mapped_to_half_open_interval() -> Non
     bad = [a for a in angles if wrap_angle(float(a)) != reference(float(a))]
     assert not bad
     assert wrap_angle(-math.pi) == math.pi
+
+
+def test_norm3_and_dist_rows_are_cpython_bit_for_bit() -> None:
+    from navstack.kernels.scalar import dist_rows, norm3
+
+    rng = np.random.default_rng(9)
+    v = rng.standard_normal((20_000, 3)) * np.exp2(rng.integers(-30, 30, size=(20_000, 3)))
+    assert all(norm3(*map(float, row)) == math.hypot(*row) for row in v)
+    a, b = rng.standard_normal((2, 5_000, 3))
+    for dim in (1, 2, 3):
+        got = [dist_rows(x, y, dim) for x, y in zip(a, b, strict=True)]
+        want = [math.dist(x[:dim], y[:dim]) for x, y in zip(a, b, strict=True)]
+        assert got == want
