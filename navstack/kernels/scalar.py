@@ -139,7 +139,7 @@ def norm3(a: float, b: float, c: float) -> float:
 def dist_rows(a: NDArray[np.float64], b: NDArray[np.float64], dim: int) -> float:
     """``math.dist(a[:dim], b[:dim])`` bit for bit, for ``dim`` 1, 2 or 3, m."""
     if dim == 1:
-        return abs(a[0] - b[0])
+        return float(abs(a[0] - b[0]))
     if dim == 2:
         return hypot2(a[0] - b[0], a[1] - b[1])
     return norm3(a[0] - b[0], a[1] - b[1], a[2] - b[2])

@@ -66,7 +66,7 @@ class FollowerConfig:
 def _segment(cum: NDArray[np.float64], s: float) -> int:
     """Index i of the segment [i, i + 1] holding arc length ``s`` (``n >= 2`` vertices)."""
     i = int(np.searchsorted(cum, s, side="right")) - 1
-    return min(max(i, 0), cum.shape[0] - 2)
+    return min(max(i, 0), int(cum.shape[0]) - 2)
 
 
 @kernel
@@ -178,7 +178,7 @@ def follow_step(
 @kernel
 def follow_progress(cum: NDArray[np.float64], s: float) -> int:
     """Index of the vertex that ends the segment holding arc length ``s``."""
-    n = cum.shape[0]
+    n = int(cum.shape[0])
     if n == 1:
         return 0
     return min(max(int(np.searchsorted(cum, s, side="right")), 1), n - 1)
@@ -190,7 +190,8 @@ def follow_to_go(
 ) -> float:
     """The path left after the target plus the robot's distance to it, m."""
     dim = p.shape[0]
-    return (cum[cum.shape[0] - 1] - state[0]) + dist_rows(state[2 : 2 + dim], p, dim)
+    left = float(cum[cum.shape[0] - 1] - state[0])
+    return left + dist_rows(state[2 : 2 + dim], p, dim)
 
 
 class PathFollower:
