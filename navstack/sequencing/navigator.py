@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.kernels.jit import kernel
 from navstack.planning.config import PlannerConfig
 from navstack.planning.margins import plan_with_margins
 from navstack.planning.ompl_planner import PlanningError, path_is_valid
@@ -68,6 +69,42 @@ class ReplanConfig:
             v = getattr(self, n)
             if not (math.isfinite(v) and v > 0):
                 raise ConfigError(f"replan {n} must be a positive number, got {v}")
+
+
+@kernel
+def replan_stall(
+    t: float,
+    to_go: float,
+    has_mark: bool,
+    mark_t: float,
+    mark_d: float,
+    progress: float,
+    window: float,
+) -> tuple[bool, bool, float, float]:
+    """The navigator's stall test: no ``progress`` m of improvement of the distance to go in
+    ``window`` s.
+
+    Parameters
+    ----------
+    t : float
+        Time, s.
+    to_go : float
+        Distance still to go, m.
+    has_mark, mark_t, mark_d : bool, float, float
+        The mark (time s, distance m) the window runs from, if any.
+    progress, window : float
+        ``ReplanConfig.stall_progress`` (m) and ``stall_window`` (s).
+
+    Returns
+    -------
+    stalled : bool
+        Whether to replan.
+    has_mark, mark_t, mark_d
+        The new mark (progress starts the window afresh).
+    """
+    if not has_mark or to_go < mark_d - progress:
+        return False, True, t, to_go
+    return t - mark_t >= window, has_mark, mark_t, mark_d
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -238,10 +275,13 @@ class Navigator:
     def _stalled(self, t: float, position: Sequence[float]) -> bool:
         """No ``stall_progress`` m of improvement of the distance to go in ``stall_window`` s."""
         to_go = self.distance_to_go(position)
-        if self._mark is None or to_go < self._mark[1] - self.config.stall_progress:
-            self._mark = (t, to_go)  # progress: the window starts afresh
-            return False
-        return t - self._mark[0] >= self.config.stall_window
+        m = self._mark
+        stalled, has, mt, md = replan_stall(
+            float(t), float(to_go), m is not None, *(m or (0.0, 0.0)),
+            self.config.stall_progress, self.config.stall_window,
+        )  # fmt: skip
+        self._mark = (float(mt), float(md)) if has else None
+        return bool(stalled)
 
     def _replan(self, t: float, position: Sequence[float], reason: str) -> None:
         spec = self.spec

@@ -14,7 +14,10 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, Protocol, TypeVar, runtime_checkable
 
+import numpy as np
+
 from navstack.errors import ConfigError
+from navstack.sim.stall import stall_rule
 from navstack.sim.status import ExitStatus
 
 MAX_TICKS = 5_000_000
@@ -390,9 +393,11 @@ class Simulation(Generic[S, R]):
             self.goal_source.distance_to_go if isinstance(self.goal_source, StallMeasure) else None
         )
         self._stall_n = max(1, round(config.stall_window / config.dt))
-        self._best_hist: list[float] = []
-        self._best = math.inf
-        self._stall_index = -1
+        self.stall_ring = np.zeros(self._stall_n + 1)
+        """Ring buffer of the stall rule (:func:`navstack.sim.stall.stall_rule`)."""
+        self.stall_count = 0
+        self.stall_best = math.inf
+        self.stall_index = -1
         self._violated = False
         self._reached = False
         self._time_to_goal = math.nan
@@ -479,14 +484,17 @@ class Simulation(Generic[S, R]):
 
     def _stalled(self, index: int, waypoint_distance: float) -> bool:
         """The stall rule: no ``stall_progress`` m of best distance over ``stall_window`` s."""
-        if index != self._stall_index:  # a new waypoint: progress is measured afresh
-            self._stall_index, self._best, self._best_hist = index, math.inf, []
-        self._best = min(self._best, waypoint_distance)
-        self._best_hist.append(self._best)
-        n = self._stall_n
-        return len(self._best_hist) > n and (
-            self._best_hist[-n - 1] - self._best < self.config.stall_progress
+        stalled, self.stall_count, self.stall_best, self.stall_index = stall_rule(
+            self.stall_ring,
+            self.stall_count,
+            self.stall_best,
+            self.stall_index,
+            int(index),
+            float(waypoint_distance),
+            self._stall_n,
+            float(self.config.stall_progress),
         )
+        return bool(stalled)
 
     def _end(self, status: ExitStatus) -> bool:
         self.status = status
