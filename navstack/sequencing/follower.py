@@ -242,6 +242,11 @@ class PathFollower:
         self._p = np.empty(self._dim)
 
     @property
+    def vertices(self) -> NDArray[np.float64]:
+        """The path's vertices as the kernels read them, m, shape (n, dim)."""
+        return self._pts
+
+    @property
     def final_goal(self) -> tuple[float, ...]:
         """The last vertex, m."""
         return tuple(float(v) for v in self.path[-1])

@@ -250,6 +250,38 @@ class Navigator:
         return self._source(t, position)
 
     @property
+    def source(self) -> PathFollower | WaypointSequencer:
+        """The current plan's goal source."""
+        return self._source
+
+    @property
+    def pending(self) -> bool:
+        """Whether the memory grew since the last check against the plan."""
+        return self._dirty
+
+    @property
+    def index_offset(self) -> int:
+        """Vertices of the earlier plans, added to the current source's progress."""
+        return self._index_offset
+
+    @property
+    def mark(self) -> tuple[float, float] | None:
+        """(time s, distance to go m) the stall window runs from (None: not started)."""
+        return self._mark
+
+    @mark.setter
+    def mark(self, value: tuple[float, float] | None) -> None:
+        self._mark = value
+
+    def would_remember(self, obstacle_id: str) -> bool:
+        """Whether :meth:`observe` would add ``obstacle_id`` to the memory now."""
+        return (
+            obstacle_id not in self._memory
+            and obstacle_id not in self._static_ids
+            and obstacle_id in self._shapes
+        )
+
+    @property
     def memory(self) -> tuple[str, ...]:
         """Ids of the remembered obstacles, in the order they were first sensed."""
         return tuple(self._memory)

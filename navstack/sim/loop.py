@@ -299,6 +299,16 @@ class LoopRobot(Protocol[S, R]):
         ...
 
 
+@runtime_checkable
+class FastForward(Protocol):
+    """A loop robot that can run ticks in compiled code (the unicycle's fast path)."""
+
+    def fast_forward(self, sim: Simulation[Any, Any]) -> int:
+        """Run compiled ticks from ``sim``'s next tick until one needs the Python loop;
+        return how many ran (0: the next tick is the Python loop's)."""
+        ...
+
+
 class RunResult(Protocol):
     """What every robot's run result offers (the unicycle's ``SimResult``, the quad-rotor's
     ``QuadResult``)."""
@@ -383,17 +393,21 @@ class Simulation(Generic[S, R]):
         self.robot = robot
         self.config = config
         self.goal_source: GoalSource = as_goal_source(goal)
-        self._n_max = config.max_ticks
+        self.max_ticks = config.max_ticks
+        """Ticks of a run that reaches its time limit."""
         # checked once: isinstance with a runtime protocol costs microseconds per call
-        self._reports_progress = isinstance(self.goal_source, ProgressSource)
+        self.reports_progress = isinstance(self.goal_source, ProgressSource)
+        """Whether the goal source reports a waypoint index (recorded)."""
         self._judge = self.goal_source if isinstance(self.goal_source, EndJudge) else None
         self._observer = self.goal_source if isinstance(self.goal_source, Observer) else None
-        self._bounds = robot.bounds
+        self.bounds = robot.bounds
+        """The map's (low, high) corners the robot centre may not leave (None: unbounded)."""
         self._to_go = (
             self.goal_source.distance_to_go if isinstance(self.goal_source, StallMeasure) else None
         )
-        self._stall_n = max(1, round(config.stall_window / config.dt))
-        self.stall_ring = np.zeros(self._stall_n + 1)
+        self.stall_n = max(1, round(config.stall_window / config.dt))
+        """Ticks in the stall window."""
+        self.stall_ring = np.zeros(self.stall_n + 1)
         """Ring buffer of the stall rule (:func:`navstack.sim.stall.stall_rule`)."""
         self.stall_count = 0
         self.stall_best = math.inf
@@ -445,7 +459,7 @@ class Simulation(Generic[S, R]):
         g = src(t, pos)
         if not finite(g):
             return self._numeric("goal")
-        index = src.progress if self._reports_progress else -1  # type: ignore[attr-defined]
+        index = src.progress if self.reports_progress else -1  # type: ignore[attr-defined]
         tick = robot.tick(k, t, state, g, src)
         if tick.nonfinite:
             return self._numeric(tick.nonfinite)
@@ -458,7 +472,7 @@ class Simulation(Generic[S, R]):
         clearance = tick.clearance
         if clearance <= 0.0:
             return self._end(ExitStatus.COLLISION)
-        if self._bounds is not None and not _inside(pos, self._bounds, cfg.violation_tolerance):
+        if self.bounds is not None and not _inside(pos, self.bounds, cfg.violation_tolerance):
             return self._end(ExitStatus.OUT_OF_BOUNDS)
         if clearance < robot.radius - cfg.violation_tolerance:
             self._violated = True
@@ -472,7 +486,7 @@ class Simulation(Generic[S, R]):
             if self._stalled(index, to_go):
                 return self._end(ExitStatus.STALLED)
         self.state = robot.advance(k, state, tick)
-        if self.k == self._n_max:
+        if self.k == self.max_ticks:
             if final is None and self._judge is not None:  # a moving target: where it ended
                 status = self._judge.end_status(
                     self.k * cfg.dt, robot.position(self.state), cfg.goal_tolerance
@@ -491,7 +505,7 @@ class Simulation(Generic[S, R]):
             self.stall_index,
             int(index),
             float(waypoint_distance),
-            self._stall_n,
+            self.stall_n,
             float(self.config.stall_progress),
         )
         return bool(stalled)
@@ -523,7 +537,15 @@ class Simulation(Generic[S, R]):
         )
 
     def run(self) -> R:
-        """Step to the end and return the result."""
-        while self.step():
-            pass
+        """Step to the end and return the result.
+
+        A robot that can run ticks compiled (:class:`FastForward`) runs as many as it can
+        between the ticks this loop runs itself; the result is the same bit for bit.
+        """
+        fast = self.robot.fast_forward if isinstance(self.robot, FastForward) else None
+        while True:
+            if fast is not None:
+                fast(self)
+            if not self.step():
+                break
         return self.result()

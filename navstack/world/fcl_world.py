@@ -37,12 +37,12 @@ import shapely
 from numpy.typing import NDArray
 from shapely.geometry import Point as ShapelyPoint
 
-from navstack.kernels.batch import within_range
+from navstack.kernels.batch import distances, within_range
 from navstack.world.checks import check_number, check_point, check_world
 from navstack.world.convex import Ring, convex_pieces
 from navstack.world.motion import Motion
 from navstack.world.neighbours import DEFAULT_SKIN, NeighbourList
-from navstack.world.piece_table import build_piece_table
+from navstack.world.piece_table import PieceTable, build_piece_table
 from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere
 from navstack.world.spec import MapSpec
 
@@ -315,6 +315,8 @@ class World:
         self._out_pt = np.zeros((max(n, 1), 3))
         self._out_row = np.zeros(max(n, 1), dtype=np.int64)
         self._row: dict[int, int] = {id(p.geom): i for i, p in enumerate(self._pieces)}
+        self.piece_rows = np.arange(max(n, 1), dtype=np.int64)
+        """Every piece-table row, shape (n,) (an index list for the batch kernels)."""
         self.neighbours = NeighbourList(self._broad, n, self.max_speed, DEFAULT_SKIN)
         """The neighbour list :meth:`within` draws its candidate pieces from."""
         # mgr.update() refits every object (~2.5 us at 10 objects, ~22 us at 1000), one
@@ -527,6 +529,38 @@ class World:
             # inside something: unsigned FCL gives no id (and a mesh no inside); exact values
             return min((self._exact(pc, p) for pc in self._pieces), key=lambda c: c.distance)
         return self._from_result(self._piece_of(res.o1), d, res.nearest_points[0], p)
+
+    def nearest_distance(self, p: Sequence[float]) -> float:
+        """Signed distance from ``p`` (m) to the nearest obstacle surface, m, from the
+        compiled kernels over every piece (``inf`` for an empty world).
+
+        The same value as :meth:`clearance`'s distance to ~1e-14 m (the kernels against FCL,
+        ``tests/kernels``); the closed loop records it as the clearance of a tick in which
+        nothing is in sensor range, so that its compiled and its Python ticks agree bit for bit.
+        """
+        n = len(self._pieces)
+        if n == 0:
+            return math.inf
+        q = self._q
+        q[0] = p[0]
+        q[1] = p[1]
+        q[2] = p[2] if self.dim == 3 else 0.0
+        tb = self._table
+        distances(
+            q, self.piece_rows, n, tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
+            self._out_d, self._out_pt,
+        )  # fmt: skip
+        return float(self._out_d[:n].min())
+
+    @property
+    def piece_table(self) -> PieceTable:
+        """The flat piece table the distance kernels read (rows in :meth:`piece_key` order)."""
+        return self._table
+
+    def piece_key(self, row: int) -> tuple[str, int]:
+        """``(obstacle_id, piece)`` of a piece-table row."""
+        pc = self._pieces[row]
+        return pc.obstacle.id, pc.piece
 
     def _free(self, obj: fcl.CollisionObject) -> bool:
         data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())

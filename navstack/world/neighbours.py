@@ -76,6 +76,26 @@ class NeighbourList:
         self._time = 0.0
         self._radius = 0.0
 
+    @property
+    def origin(self) -> tuple[float, ...] | None:
+        """Where the last refresh ran, m (None before the first)."""
+        return self._origin
+
+    @property
+    def radius(self) -> float:
+        """Radius of the last refresh, m (range + skin)."""
+        return self._radius
+
+    @property
+    def count(self) -> int:
+        """Number of candidates of the last refresh."""
+        return self._n
+
+    @property
+    def indices(self) -> NDArray[np.int64]:
+        """The candidate buffer: its first :attr:`count` entries are the candidates."""
+        return self._idx
+
     def candidates(
         self, p: Sequence[float], distance: float, t: float
     ) -> tuple[NDArray[np.int64], int]:

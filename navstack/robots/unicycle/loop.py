@@ -7,6 +7,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from navstack.robots.unicycle.fast import FastLoop
 from navstack.robots.unicycle.layer import AvoidanceLayer
 from navstack.robots.unicycle.model import Disturbance, Unicycle, UnicycleState
 from navstack.robots.unicycle.result import SimResult
@@ -38,6 +39,9 @@ class UnicycleLoop:
         Ticks to preallocate (``SimConfig.max_ticks``).
     dt : float
         Control period, s.
+    compiled : bool
+        Run the ticks it can in compiled code (:mod:`navstack.robots.unicycle.fast`; the same
+        result bit for bit); False runs every tick in the Python loop.
     """
 
     def __init__(
@@ -51,6 +55,7 @@ class UnicycleLoop:
         rng: np.random.Generator,
         n: int,
         dt: float,
+        compiled: bool = True,
     ) -> None:
         self.world, self.robot, self.controller, self.sensor = world, robot, controller, sensor
         self.rng = rng
@@ -58,9 +63,18 @@ class UnicycleLoop:
         self.radius = controller.config.radius
         lo, hi = world.bounds_low, world.bounds_high
         self.bounds = (tuple(lo), tuple(hi)) if lo is not None and hi is not None else None
-        self._deltas = disturbance.sample(rng, n)
-        self._rec = SimResult.allocate(n, r=self.radius, dt=dt)
-        self._memory = controller.initial_memory()
+        self.deltas = disturbance.sample(rng, n)
+        """The run's disturbance realisations, shape (n, 3)."""
+        self.recorder = SimResult.allocate(n, r=self.radius, dt=dt)
+        """The run's preallocated record."""
+        self.memory = controller.initial_memory()
+        """The controller's memory after the last tick."""
+        self._fast = FastLoop(self) if compiled and FastLoop.eligible(self) else None
+
+    def fast_forward(self, sim: Simulation[UnicycleState, SimResult]) -> int:
+        """Compiled ticks from ``sim``'s next one (:class:`navstack.robots.unicycle.fast.FastLoop`;
+        0 when the run is not one it implements)."""
+        return self._fast(sim) if self._fast is not None else 0
 
     def position(self, state: UnicycleState) -> tuple[float, ...]:
         return (state.x, state.y)
@@ -81,13 +95,10 @@ class UnicycleLoop:
         reading = self.sensor.sense(self.world, pos, self.rng)
         if not all(finite(d.point) and math.isfinite(d.distance) for d in reading.detections):
             return Tick(None, None, math.nan, "detection")
-        if reading.exact:
-            clearance = reading.exact[0].distance
-        else:
-            c = self.world.clearance(pos)
-            clearance = c.distance if c is not None else math.inf
-        cmd, self._memory, info = self.controller.step(
-            state, goal, reading.detections, self.dt, self._memory
+        exact = reading.exact
+        clearance = exact[0].distance if exact else self.world.nearest_distance(pos)
+        cmd, self.memory, info = self.controller.step(
+            state, goal, reading.detections, self.dt, self.memory
         )
         if not finite(cmd):
             return Tick(None, None, math.nan, "command")
@@ -106,17 +117,17 @@ class UnicycleLoop:
         goal_distance: float,
         goal_index: int,
     ) -> None:
-        self._rec.record(
+        self.recorder.record(
             k, t, state, tick.command, tick.info, tick.clearance, goal_distance, goal, goal_index
         )
 
     def advance(self, k: int, state: UnicycleState, tick: Tick) -> UnicycleState:
-        d = self._deltas[k]
+        d = self.deltas[k]
         delta = (float(d[0]), float(d[1]), float(d[2]))
         return self.robot.step(state, tick.command, self.dt, delta)
 
     def finish(self, outcome: Outcome) -> SimResult:
-        return self._rec.finish(
+        return self.recorder.finish(
             outcome.ticks,
             outcome.status,
             reached_goal=outcome.reached_goal,
@@ -136,6 +147,7 @@ def unicycle_simulation(
     disturbance: Disturbance,
     rng: np.random.Generator,
     config: SimConfig | None = None,
+    compiled: bool = True,
 ) -> Simulation[UnicycleState, SimResult]:
     """The unicycle's closed loop as a stepper (parameters as :func:`simulate`)."""
     cfg = config or SimConfig()
@@ -148,6 +160,7 @@ def unicycle_simulation(
         rng=rng,
         n=cfg.max_ticks,
         dt=cfg.dt,
+        compiled=compiled,
     )
     return Simulation(part, start, goal, cfg)
 
@@ -163,6 +176,7 @@ def simulate(
     disturbance: Disturbance,
     rng: np.random.Generator,
     config: SimConfig | None = None,
+    compiled: bool = True,
 ) -> SimResult:
     """Run a unicycle avoidance layer in the closed loop until an exit condition.
 
@@ -192,6 +206,8 @@ def simulate(
         The only source of randomness (disturbance, then sensor noise).
     config : SimConfig, optional
         Time step, limits and tolerances.
+    compiled : bool
+        Run the ticks it can in compiled code (default; the same result bit for bit).
 
     Returns
     -------
@@ -210,4 +226,5 @@ def simulate(
         disturbance=disturbance,
         rng=rng,
         config=config,
+        compiled=compiled,
     ).run()
