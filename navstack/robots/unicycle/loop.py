@@ -71,6 +71,11 @@ class UnicycleLoop:
         """The controller's memory after the last tick."""
         self._fast = FastLoop(self) if compiled and FastLoop.eligible(self) else None
 
+    @property
+    def compiled_ticks(self) -> int:
+        """Ticks of this run that ran compiled so far."""
+        return self._fast.ticks if self._fast is not None else 0
+
     def fast_forward(self, sim: Simulation[UnicycleState, SimResult]) -> int:
         """Compiled ticks from ``sim``'s next one (:class:`navstack.robots.unicycle.fast.FastLoop`;
         0 when the run is not one it implements)."""
