@@ -6,9 +6,9 @@ time means little):
 - the closed-loop tick of the Bug Trap mission (RRT plan, path following, replanning, the
   saturation law; seed 0), the median over ``--repeats`` missions of CPU per tick (planning
   subtracted; replanning stays in);
-- its split, timed inside one more mission so the parts add up: sense (``RangeSensor.sense``),
-  control (the rest of ``UnicycleLoop.tick``: the layer's step, the fallback clearance
-  query), record, integrate, and the rest (goal source, exit checks, loop);
+- its split, timed inside one more mission so the parts add up: the compiled loop's ticks
+  (:mod:`navstack.robots.unicycle.fast`), the ticks the Python loop runs (broad-phase
+  refreshes, the navigator's checks and replans, the last tick) and the rest;
 - one FCL broad-phase distance query (``World.clearance``) at the visited positions;
 - sensing itself at the visited positions: ``World.within`` (the neighbour list and the
   compiled kernel) against ``World.broad_phase`` (the uncached FCL broad phase and one
@@ -34,16 +34,17 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from cpu_timing import per_call, timed
 
 from navstack.kernels.batch import within_range
 from navstack.mission import run_mission
-from navstack.robots.unicycle.loop import UnicycleLoop
+from navstack.robots.unicycle.fast import FastLoop
 from navstack.robots.unicycle.result import SimResult
 from navstack.robots.unicycle.scenario import RunSpec
-from navstack.sensors.range_sensor import RangeSensor
+from navstack.sim.loop import Simulation
 from navstack.world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
@@ -68,25 +69,37 @@ def mission(spec: MapSpec) -> tuple[SimResult, float]:
     return res.sim, cpu - res.plan.planning_time - res.plan.simplify_time
 
 
-def split(spec: MapSpec) -> tuple[float, dict[str, float], int]:
-    """CPU per tick of one instrumented mission and of its parts, s."""
+def split(spec: MapSpec) -> tuple[float, dict[str, float], int, int]:
+    """CPU per tick of one instrumented mission and of its parts, s, with its tick count and
+    the ticks that ran compiled.
+
+    The parts add up to the tick: the compiled loop's calls (``FastLoop.__call__``: the ticks
+    of :func:`navstack.robots.unicycle.fast.run_ticks` and their set-up), the ticks the Python
+    loop ran (``Simulation.step``: broad-phase refreshes, the navigator's checks and replans,
+    the last tick), and the rest (``Simulation.run`` itself, the result).
+    """
     spent: dict[str, float] = {}
-    with (
-        timed(RangeSensor, "sense", spent),
-        timed(UnicycleLoop, "tick", spent),
-        timed(UnicycleLoop, "record", spent),
-        timed(UnicycleLoop, "advance", spent),
-    ):
-        sim, cpu = mission(spec)
+    compiled = [0]
+    inner = FastLoop.__call__
+
+    def counting(self: FastLoop, sim: Simulation[Any, Any]) -> int:
+        done = inner(self, sim)
+        compiled[0] += done
+        return done
+
+    FastLoop.__call__ = counting  # type: ignore[method-assign]
+    try:
+        with timed(FastLoop, "__call__", spent), timed(Simulation, "step", spent):
+            sim, cpu = mission(spec)
+    finally:
+        FastLoop.__call__ = inner  # type: ignore[method-assign]
     n = sim.ticks
     parts = {
-        "sense": spent["sense"] / n,
-        "control": (spent["tick"] - spent["sense"]) / n,
-        "record": spent["record"] / n,
-        "integrate": spent["advance"] / n,
+        "compiled ticks": spent.get("__call__", 0.0) / n,
+        "Python ticks": spent.get("step", 0.0) / n,
     }
     parts["rest"] = cpu / n - sum(parts.values())
-    return cpu / n, parts, n
+    return cpu / n, parts, n, compiled[0]
 
 
 _FIRST_CALL = """
@@ -134,7 +147,7 @@ def main() -> None:
         per_tick.append(cpu / sim.ticks)
     assert sim is not None
     tick = statistics.median(per_tick)
-    total, parts, n_split = split(spec)
+    total, parts, n_split, n_compiled = split(spec)
 
     # 2. queries at the visited positions and times
     dt = 0.01
@@ -160,7 +173,7 @@ def main() -> None:
     t_fcl = per_call(uncached, n, args.repeats)
     busiest = max(range(n), key=lambda k: len(world.broad_phase(pts[k], 3.5)))
     idx, nc = world.neighbours.candidates(pts[busiest], 3.0, world.time)
-    tb = world._table
+    tb = world.piece_table
     q = np.array([pts[busiest][0], pts[busiest][1], 0.0])
     od, op, orow = np.zeros(tb.size), np.zeros((tb.size, 3)), np.zeros(tb.size, dtype=np.int64)
 
@@ -182,9 +195,16 @@ def main() -> None:
         f"{_met(tick / query <= RATIO_TARGET)}"
     )
     print(
-        f"split of a tick (us, one instrumented mission of {n_split} ticks, "
-        f"{total * 1e6:.1f} us/tick with the timers): "
-        + ", ".join(f"{k} {v * 1e6:.1f}" for k, v in parts.items())
+        f"split of a tick (us per tick of the mission, one instrumented mission of {n_split} "
+        f"ticks, {total * 1e6:.1f} us/tick with the timers; {n_compiled} ticks compiled, "
+        f"{n_split - n_compiled} in the Python loop): "
+        + ", ".join(f"{k} {v * 1e6:.2f}" for k, v in parts.items())
+    )
+    py = n_split - n_compiled
+    print(
+        f"  per tick of each kind: compiled "
+        f"{parts['compiled ticks'] * n_split / max(n_compiled, 1) * 1e6:.2f} us, Python loop "
+        f"{parts['Python ticks'] * n_split / max(py, 1) * 1e6:.1f} us"
     )
     print(
         f"sensing at the {n} visited positions: World.within {t_within * 1e6:.1f} us "

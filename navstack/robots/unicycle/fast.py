@@ -1,8 +1,9 @@
 """The unicycle's compiled closed loop: runs ticks in one kernel until Python must act.
 
 :class:`navstack.sim.loop.Simulation` runs every tick the same way: goal, sense and control,
-record, exit checks, integrate. For the common unicycle run (the shared controller, a noiseless
-range sensor, a static world, a static goal or a path follower, with or without the navigator)
+record, exit checks, integrate. For the common unicycle run (the shared controller, the range
+sensor with or without noise, a static world, a static goal or a path follower, with or without
+the navigator)
 :func:`run_ticks` does exactly that in compiled code, calling the same kernels the Python tick
 calls (the follower's :func:`~navstack.sequencing.follower.follow_step`, the navigator's
 :func:`~navstack.sequencing.navigator.replan_stall`, the neighbour list's test, the distance
@@ -63,6 +64,7 @@ class FastPart(Protocol):
     memory: Any
     recorder: Any
     deltas: NDArray[np.float64]
+    rng: np.random.Generator
 
 
 GOAL_STATIC, GOAL_FOLLOWER = 0, 1
@@ -94,7 +96,9 @@ F_HI_X = 21
 F_HI_Y = 22
 F_FINAL_X = 23
 F_FINAL_Y = 24
-N_F = 25
+F_NOISE = 25
+F_INV_DIM = 26
+N_F = 27
 
 # integer settings (``is_``) layout
 I_N_MAX = 0
@@ -127,6 +131,7 @@ def run_ticks(
     si: NDArray[np.int64],
     cp: NDArray[np.float64],
     deltas: NDArray[np.float64],
+    rng: np.random.Generator,
     cand: NDArray[np.int64],
     kind: NDArray[np.int64],
     param: NDArray[np.float64],
@@ -170,6 +175,8 @@ def run_ticks(
         The controller's settings (``shared_kernel.P_*``).
     deltas : ndarray, shape (n, 3)
         The run's disturbance realisations (δ_1 m/s, δ_2 m/s, δ_3 rad/s).
+    rng : numpy.random.Generator
+        The run's generator (the sensor's noise; numba draws the same numbers as NumPy).
     cand : ndarray of int64
         The neighbour list's candidate rows (``is_[I_N_CAND]`` of them).
     kind, param, ring, verts, offset : ndarray
@@ -214,6 +221,9 @@ def run_ticks(
     all_d = np.empty(max(n_rows, 1))
     all_pt = np.empty((max(n_rows, 1), 3))
     out = np.empty(17)
+    noisy = np.empty((max(n_rows, 1), 2))
+    noisy_d = np.empty(max(n_rows, 1))
+    det_d = np.empty(max(n_rows, 1))
     fl = follow.copy()
     here = np.empty(2)
     done = 0
@@ -281,16 +291,6 @@ def run_ticks(
             clearance = all_d[:n_rows].min()
         else:
             clearance = math.inf
-        # the controller (memory on copies)
-        new_sides, new_active = sk.shared_step(
-            cp, x, y, th, gx, gy, False, 0.0, 0.0, dt,
-            pts[:m], out_d[:m], vel[:m], keys[:m],
-            si[J_M_ZETA], st[S_M_THETA_D], st[S_M_GX], st[S_M_GY], st[S_M_TX], st[S_M_TY],
-            st[S_M_ESCAPE], sides, active[: si[J_N_ACTIVE]], out,
-        )  # fmt: skip
-        v, w = out[0], out[1]
-        if not (math.isfinite(v) and math.isfinite(w)):
-            break
         # exit checks: any exit, or a violation, is Python's
         goal_dist = hypot2(x - fs[F_FINAL_X], y - fs[F_FINAL_Y])
         if clearance <= 0.0 or clearance < r - fs[F_VIOLATION_TOL]:
@@ -311,6 +311,37 @@ def run_ticks(
             is_[I_STALL_N], fs[F_STALL_PROGRESS],
         )  # fmt: skip
         if stalled2:
+            break
+        # sensor noise (RangeSensor.sense): drawn only once the tick is known to complete, so
+        # that a tick left to Python has not advanced the generator
+        eta = fs[F_NOISE]
+        if eta > 0.0 and m > 0:
+            for j in range(m):
+                v0 = rng.normal()
+                v1 = rng.normal()
+                u = rng.uniform()
+                scale = eta * u ** fs[F_INV_DIM] / max(math.sqrt(v0 * v0 + v1 * v1), 1e-300)
+                nx = out_pt[j, 0] + v0 * scale
+                ny = out_pt[j, 1] + v1 * scale
+                noisy[j, 0], noisy[j, 1] = nx, ny
+                noisy_d[j] = hypot2(nx - x, ny - y)
+            order = np.argsort(noisy_d[:m], kind="mergesort")  # stable, as list.sort
+            for j in range(m):
+                o = order[j]
+                pts[j, 0], pts[j, 1] = noisy[o, 0], noisy[o, 1]
+                det_d[j] = noisy_d[o]
+                keys[j] = row_key[out_row[o]]
+        else:
+            det_d[:m] = out_d[:m]
+        # the controller (memory on copies)
+        new_sides, new_active = sk.shared_step(
+            cp, x, y, th, gx, gy, False, 0.0, 0.0, dt,
+            pts[:m], det_d[:m], vel[:m], keys[:m],
+            si[J_M_ZETA], st[S_M_THETA_D], st[S_M_GX], st[S_M_GY], st[S_M_TX], st[S_M_TY],
+            st[S_M_ESCAPE], sides, active[: si[J_N_ACTIVE]], out,
+        )  # fmt: skip
+        v, w = out[0], out[1]
+        if not (math.isfinite(v) and math.isfinite(w)):
             break
         # the tick is complete: record, commit, integrate
         r_t[k] = t
@@ -382,12 +413,13 @@ class FastLoop:
 
     @staticmethod
     def eligible(part: FastPart) -> bool:
-        """Whether a run's parts are what :func:`run_ticks` implements (the shared controller,
-        a noiseless range sensor, a static 2-D world)."""
+        """Whether a run's parts are what :func:`run_ticks` implements (the unicycle model, the
+        shared controller, the range sensor, a static 2-D world; exactly these classes,
+        not subclasses, whose overrides the kernel would skip)."""
         return (
-            type(part.controller) is SharedController
+            type(part.robot) is Unicycle
+            and type(part.controller) is SharedController
             and type(part.sensor) is RangeSensor
-            and part.sensor.config.noise_bound == 0.0
             and not part.world.has_motion
             and part.world.dim == 2
         )
@@ -418,6 +450,7 @@ class FastLoop:
         cfg = sim.config
         fs, is_, st, si = self.fs, self.is_, self.st, self.si
         fs[F_DT], fs[F_RANGE] = cfg.dt, part.sensor.config.range
+        fs[F_NOISE], fs[F_INV_DIM] = part.sensor.config.noise_bound, 1.0 / 2
         fs[F_GOAL_TOL], fs[F_VIOLATION_TOL] = cfg.goal_tolerance, cfg.violation_tolerance
         fs[F_RADIUS], fs[F_STALL_PROGRESS] = part.radius, cfg.stall_progress
         fs[F_V_LIMIT], fs[F_OMEGA_LIMIT] = part.robot.config.v_limit, part.robot.config.omega_limit
@@ -471,7 +504,7 @@ class FastLoop:
         rec = part.recorder
         done = int(
             run_ticks(
-                fs, is_, st, si, self.controller.params, part.deltas, nb.indices,
+                fs, is_, st, si, self.controller.params, part.deltas, part.rng, nb.indices,
                 tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
                 self.row_key, self.row_new, world.piece_rows, path, cum, follow,
                 sides, self.active, sim.stall_ring,

@@ -32,7 +32,7 @@ def _run(spec: MapSpec, run: RunSpec, goal: Any, compiled: bool) -> tuple[Any, i
         world=World.from_map(spec, include_unplanned=True),
         robot=Unicycle(run.robot),
         controller=build_controller(spec, run),
-        sensor=RangeSensor(RangeSensorConfig(range=run.sensor_range, noise_bound=0.0)),
+        sensor=RangeSensor(RangeSensorConfig(range=run.sensor_range, noise_bound=run.sensor_noise)),
         start=UnicycleState(spec.start[0], spec.start[1], spec.start_heading),
         goal=goal,
         disturbance=thesis_disturbance(run.law, run.disturbance_bound),
@@ -64,10 +64,10 @@ def _navigator(spec: MapSpec, run: RunSpec, path: Any) -> Navigator:
     )
 
 
-@pytest.mark.parametrize("law", ["saturation", "sensor_noise"])
-def test_bug_trap_mission_compiled_equals_python(law: str) -> None:
+@pytest.mark.parametrize(("law", "noise"), [("saturation", 0.0), ("sensor_noise", 0.01)])
+def test_bug_trap_mission_compiled_equals_python(law: str, noise: float) -> None:
     spec = load_map("bug_trap")
-    run = RunSpec(law=law, seed=3)
+    run = RunSpec(law=law, seed=3, sensor_noise=noise)
     run = dataclasses.replace(run, sim=dataclasses.replace(run.sim, duration=200.0))
     plan = plan_map(spec, None, seed=run.seed)
     nav_c, nav_p = _navigator(spec, run, plan.path), _navigator(spec, run, plan.path)
@@ -82,16 +82,19 @@ def test_bug_trap_mission_compiled_equals_python(law: str) -> None:
 
 
 @pytest.mark.parametrize(
-    ("name", "law", "bound"),
+    ("name", "law", "bound", "noise"),
     [
-        ("fig3_1", "sensor_noise", 0.03),  # static goal, disturbance, reaches
-        ("bug_trap", "saturation", 0.03),  # the controller alone: trapped, ends stalled
-        ("obstacle_field", "saturation", 0.3),  # the thesis's α as the disturbance bound
+        ("fig3_1", "sensor_noise", 0.03, 0.0),  # static goal, disturbance, reaches
+        ("fig3_1", "sensor_noise", 0.03, 0.02),  # the same with sensor noise
+        ("bug_trap", "saturation", 0.03, 0.0),  # the controller alone: trapped, ends stalled
+        ("obstacle_field", "saturation", 0.3, 0.0),  # the thesis's α as the disturbance bound
     ],
 )
-def test_controller_alone_compiled_equals_python(name: str, law: str, bound: float) -> None:
+def test_controller_alone_compiled_equals_python(
+    name: str, law: str, bound: float, noise: float
+) -> None:
     spec = load_map(name)
-    run = RunSpec(law=law, seed=1, disturbance_bound=bound)
+    run = RunSpec(law=law, seed=1, disturbance_bound=bound, sensor_noise=noise)
     fast, n_fast = _run(spec, run, spec.goal, compiled=True)
     slow, _ = _run(spec, run, spec.goal, compiled=False)
     _same(fast, slow)
