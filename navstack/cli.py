@@ -366,6 +366,21 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.add_argument("--no-figures", action="store_true", help="write metrics and CSVs only")
     run.add_argument(
+        "--animate",
+        action="store_true",
+        help="also write animation.gif into --out (and animation.mp4 when ffmpeg is on the "
+        "PATH): the robot with its avoidance region coloured by zeta, its sensing range and "
+        "detections, the plan and any replans, moving obstacles where they are, a clock; the "
+        "quad-rotor top-down and from the side; at most --animate-frames frames",
+    )
+    run.add_argument(
+        "--animate-frames",
+        type=int,
+        default=200,
+        metavar="N",
+        help="most frames in the animation, evenly spaced in time (default 200, at least 2)",
+    )
+    run.add_argument(
         "--strict",
         action="store_true",
         help="refuse a run that falls outside the robot's stated safety assumptions (exit 2); "
@@ -501,6 +516,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     for law in laws:
         if law not in kind.law_names():
             raise ConfigError(unknown_name_message(f"{kind.name} law", law, kind.law_names()))
+    if args.animate and args.out is None:
+        raise ConfigError("--animate writes into the output folder: give --out DIR")
+    if args.animate_frames < 2:
+        raise ConfigError(f"--animate-frames must be at least 2, got {args.animate_frames}")
     options = {**vars(args), "faults": _faults(args)}
     runs = {law: kind.run_spec(spec, {**options, "law": law}) for law in laws}
     first = next(iter(runs.values()))
@@ -554,10 +573,29 @@ def _cmd_run(args: argparse.Namespace) -> int:
             files += write_mission(
                 folder, spec, mission, _settings(args), figures=not args.no_figures
             )
+            if args.animate and mission.sim is not None:
+                movie = kind.movie(
+                    spec, runs[law], mission.sim, mission.plan, mission.replans,
+                    max_frames=args.animate_frames,
+                )  # fmt: skip
+                files += _write_movie(folder, movie, "animation")
         print(f"wrote {len(files)} files to {args.out}/")
     else:
         print(NO_FILES_HINT)
     return _worst([m.status for m in missions.values()])
+
+
+def _write_movie(folder: Path, movie: object, name: str) -> list[Path]:
+    """Write an animation and say how many frames and how long rendering took (CPU s)."""
+    import time
+
+    from navstack.outputs import write_animation
+
+    t0 = time.process_time()
+    files = write_animation(folder, movie, name=name)
+    frames = getattr(movie, "frames", 0)
+    print(f"{'':>13}  {name}: {frames} frames, rendered in {time.process_time() - t0:.1f} s CPU")
+    return files
 
 
 def _fault_scope(faults: FaultConfig) -> str:
@@ -578,6 +616,11 @@ def _run_without_plan(
         files = write_run(
             args.out, spec, results, _settings(args), robot=kind, figures=not args.no_figures
         )
+        if args.animate:
+            for law, res in results.items():
+                movie = kind.movie(spec, runs[law], res, max_frames=args.animate_frames)
+                name = "animation" if len(results) == 1 else f"animation_{law}"
+                files += _write_movie(args.out, movie, name)
         print(f"wrote {len(files)} files to {args.out}/")
     else:
         print(NO_FILES_HINT)

@@ -15,6 +15,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from navstack.errors import ConfigError
 from navstack.mission import MissionResult
 from navstack.planning.types import PlanResult
 from navstack.robots.base import RobotKind
@@ -276,3 +277,76 @@ def write_mission(
         return written
     replanned = [r.path for r in mission.replans if r.path.shape[0]]
     return written + _save(out, kind.mission_figures(spec, plan, sim, replanned))
+
+
+def write_animation(
+    out: Path, movie: Any, *, name: str = "animation", dpi: int = 80, mp4: bool | None = None
+) -> list[Path]:
+    """Write a :class:`~navstack.viz.animation.movie.Movie` as ``<name>.gif`` (Pillow: no
+    external program) and, when ffmpeg is on the PATH, ``<name>.mp4`` (H.264).
+
+    The map and everything else that does not change is rasterised once; each frame then
+    restores that background and draws only the movie's ``animated`` artists (matplotlib's
+    blitting), so a frame costs a few milliseconds however detailed the map.
+
+    Parameters
+    ----------
+    out : Path
+        Output folder; created if missing.
+    movie : Movie
+        The frames to write.
+    name : str
+        File stem.
+    dpi : int
+        Resolution of the frames (the figure's size in inches times this, pixels).
+    mp4 : bool, optional
+        Also write the MP4 (default: when ``ffmpeg`` is found on the PATH).
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
+    import shutil
+    import subprocess
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    out.mkdir(parents=True, exist_ok=True)
+    fig = movie.figure
+    fig.set_dpi(dpi)
+    canvas: Any = FigureCanvasAgg(fig)  # matplotlib leaves its Agg canvas untyped
+    for a in movie.animated:
+        a.set_animated(True)
+    movie.update(0)
+    canvas.draw()  # the background: every artist but the animated ones
+    background = canvas.copy_from_bbox(fig.bbox)
+    frames = []
+    for i in range(movie.frames):
+        movie.update(i)
+        canvas.restore_region(background)
+        for a in movie.animated:
+            fig.draw_artist(a)
+        frames.append(
+            Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba()).copy()
+        )
+    gif = out / f"{name}.gif"
+    duration = max(round(1000 / movie.fps), 20)
+    rgb = [f.convert("RGB") for f in frames]
+    rgb[0].save(gif, save_all=True, append_images=rgb[1:], duration=duration, loop=0)
+    written = [gif]
+    ffmpeg = shutil.which("ffmpeg")
+    if mp4 if mp4 is not None else ffmpeg is not None:
+        if ffmpeg is None:
+            raise ConfigError("an MP4 needs ffmpeg on the PATH")
+        w, h = canvas.get_width_height()
+        video = out / f"{name}.mp4"
+        cmd = [
+            ffmpeg, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba",
+            "-s", f"{w}x{h}", "-r", str(movie.fps), "-i", "-", "-vf",
+            "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264", str(video),
+        ]  # fmt: skip
+        subprocess.run(cmd, input=b"".join(f.tobytes() for f in frames), check=True)
+        written.append(video)
+    return written

@@ -100,6 +100,20 @@ class RobotKind(Protocol):
         are the paths replanning found, shape (n, dim) each."""
         ...
 
+    def movie(
+        self,
+        spec: MapSpec,
+        run: Any,
+        sim: Any,
+        plan: PlanResult | None = None,
+        replans: Sequence[Any] = (),
+        max_frames: int = 200,
+    ) -> Any:
+        """Its animation of a finished run (a :class:`~navstack.viz.animation.movie.Movie`),
+        at most ``max_frames`` frames; ``replans`` are the mission's
+        :class:`~navstack.sequencing.navigator.Replan` records."""
+        ...
+
 
 def robot_for_dims(kinds: Sequence[RobotKind], dim: int) -> RobotKind | None:
     """The first of ``kinds`` that drives in ``dim``-D maps, or ``None``."""

@@ -128,3 +128,20 @@ class QuadKind:
         replans: Sequence[Any] = (),
     ) -> dict[str, Any]:
         return self.run_figures(spec, {"run": sim}) if sim is not None else {}
+
+    def movie(
+        self,
+        spec: MapSpec,
+        run: QuadRunSpec,
+        sim: Any,
+        plan: PlanResult | None = None,
+        replans: Sequence[Any] = (),
+        max_frames: int = 200,
+    ) -> Any:
+        from navstack.robots.quad.assumptions import quad_sensing_range
+        from navstack.viz.animation.quad import quad_movie  # plotting only at the edge
+
+        return quad_movie(
+            spec, sim, sensing_range=quad_sensing_range(spec, run), plan=plan, replans=replans,
+            max_frames=max_frames,
+        )  # fmt: skip

@@ -136,6 +136,22 @@ class UnicycleKind:
             figs["clearance.png"] = figures.clearance_figure({"run": sim})
         return figs
 
+    def movie(
+        self,
+        spec: MapSpec,
+        run: RunSpec,
+        sim: Any,
+        plan: PlanResult | None = None,
+        replans: Sequence[Any] = (),
+        max_frames: int = 200,
+    ) -> Any:
+        from navstack.viz.animation.unicycle import unicycle_movie  # plotting only at the edge
+
+        return unicycle_movie(
+            spec, sim, sensing_range=run.sensor_range, plan=plan, replans=replans,
+            max_frames=max_frames,
+        )  # fmt: skip
+
 
 def suggested_duration(result: PlanResult | None, *, floor: float = 120.0) -> float:
     """A time limit for driving a plan: its length at :data:`CRUISE_SPEED`, at least ``floor``
