@@ -227,8 +227,8 @@ def write_teleop(
         figs = {
             "path.png": teleop_path_figure(spec, result),
             "components.png": teleop_components_figure(result),
-            "velocities.png": viz.velocity_figure(runs),
-            "clearance.png": viz.clearance_figure(runs),
+            "velocities.png": viz.velocity_figure(runs, map_name=spec.name),
+            "clearance.png": viz.clearance_figure(runs, spec=spec),
         }
         for name, fig in figs.items():
             p = out / name

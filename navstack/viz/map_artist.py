@@ -5,7 +5,9 @@ obstacle's avoidance region (the obstacle dilated by the robot radius ``r``) as 
 outline in the obstacle's colour, the start as a green asterisk and the goal as a magenta one.
 
 Moving unplanned obstacles are drawn where they stand at ``t = 0`` with their track (the path
-of their centre, or a polygon's first vertex) as a light dashed line, gid ``"track:<id>"``.
+of their centre, or a polygon's first vertex) as a light dashed line, gid ``"track:<id>"``, an
+arrow along it in the direction of travel (``"track-arrow:<id>"``) and a dot every
+:data:`TRACK_MARK_STEP` seconds (``"track-marks:<id>"``).
 
 Every artist added here carries a ``gid`` so that callers and tests can find it:
 ``"obstacle:<id>"`` and ``"region:<id>"`` for the patches, ``"start"`` and ``"goal"`` for the
@@ -21,6 +23,7 @@ import numpy as np
 import shapely
 from matplotlib import patches
 from matplotlib.axes import Axes
+from matplotlib.lines import Line2D
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
@@ -44,6 +47,44 @@ ASTERISK = (6, 2, 0)
 
 TRACK_ALPHA = 0.45
 """Opacity of a moving obstacle's dashed track."""
+TRACK_MARK_STEP = 10.0
+"""Time between the dots on a moving obstacle's track, s."""
+TRACK_MARK_LIMIT = 60
+"""Most dots drawn on one track (a slow obstacle's track is not buried in them)."""
+
+
+def track_marks(
+    motion: Motion, anchor: Sequence[float], track: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """Where the anchor stands every :data:`TRACK_MARK_STEP` s along its drawn ``track``,
+    shape (m, dim), m (t = 0 first; at most :data:`TRACK_MARK_LIMIT` dots)."""
+    a = np.asarray(anchor, dtype=np.float64)
+    if isinstance(motion, ConstantVelocity):
+        speed = float(np.linalg.norm(motion.velocity))
+        length = float(np.linalg.norm(track[-1] - track[0]))
+        t_end = length / speed if speed > 0 else 0.0
+    else:
+        t_end = float(motion.times[-1])
+    times = np.arange(0.0, t_end + 1e-9, TRACK_MARK_STEP)[:TRACK_MARK_LIMIT]
+    return np.array([a + np.asarray(motion.offset(float(t))) for t in times])
+
+
+def track_arrow(track: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Tail and head of the direction arrow drawn on a track (shape (n, dim)): on its first
+    segment of non-zero length, from a quarter to the middle of its length capped at 15 % of
+    the track's extent, m."""
+    steps = np.diff(track, axis=0)
+    lengths = np.linalg.norm(steps, axis=1)
+    k = int(np.argmax(lengths > 0)) if bool(np.any(lengths > 0)) else 0
+    a, b = track[k], track[k + 1] if track.shape[0] > 1 else track[k]
+    extent = float(np.max(np.ptp(track, axis=0))) if track.shape[0] > 1 else 0.0
+    seg = float(lengths[k]) if lengths.size else 0.0
+    if seg == 0.0:
+        return a, a
+    u = (b - a) / seg
+    size = min(0.25 * seg, 0.15 * extent)
+    tail = a + 0.25 * seg * u
+    return tail, tail + size * u
 
 
 def motion_track(
@@ -171,6 +212,30 @@ def draw_map(ax: Axes, spec: MapSpec, *, show_regions: bool = True) -> None:
                 gid=f"track:{obstacle.id}",
                 zorder=1.4,
             )
+            marks = track_marks(motion, _anchor(obstacle), xy)
+            ax.plot(
+                marks[:, 0],
+                marks[:, 1],
+                linestyle="none",
+                marker="o",
+                markersize=2.5,
+                color=UNPLANNED_COLOR,
+                alpha=0.7,
+                gid=f"track-marks:{obstacle.id}",
+                zorder=1.45,
+            )
+            tail, head = track_arrow(xy)
+            arrow = patches.FancyArrowPatch(
+                (float(tail[0]), float(tail[1])),
+                (float(head[0]), float(head[1])),
+                arrowstyle="-|>",
+                mutation_scale=12,
+                color=UNPLANNED_COLOR,
+                linewidth=1.0,
+                gid=f"track-arrow:{obstacle.id}",
+                zorder=1.46,
+            )
+            ax.add_patch(arrow)
     marker: dict[str, Any] = {
         "marker": ASTERISK,
         "markersize": 12,
@@ -184,3 +249,17 @@ def draw_map(ax: Axes, spec: MapSpec, *, show_regions: bool = True) -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
+
+
+def track_handle() -> Line2D:
+    """Legend entry of a moving obstacle's track (dashed, a dot every 10 s, arrow)."""
+    return Line2D(
+        [],
+        [],
+        color=UNPLANNED_COLOR,
+        linestyle="--",
+        linewidth=0.8,
+        marker=">",
+        markersize=4,
+        label=f"moving obstacle's track (→ direction, dot every {TRACK_MARK_STEP:g} s)",
+    )

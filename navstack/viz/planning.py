@@ -15,13 +15,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+from matplotlib.artist import Artist
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.planning.types import PlanResult
+from navstack.planning.types import PlanResult, path_length
 from navstack.robots.unicycle.figures import (
     PATH_COLORS,
     draw_run_path,
@@ -39,11 +40,12 @@ TREE_COLOR = "0.8"
 """Light grey of the planner's tree (thesis Fig 3.5)."""
 PLAN_COLOR = "black"
 """Colour of the planned path (dotted)."""
+RAW_COLOR = "0.45"
+"""Colour of the planner's raw path before simplification (grey, fine dots)."""
 REFERENCE_COLOR = "tab:orange"
-
+"""Colour of the waypoint reference in the components figure (dotted)."""
 REPLAN_COLOR = "tab:purple"
 """Colour of the paths found by replanning."""
-"""Colour of the waypoint reference in the components figure (dotted)."""
 
 
 def plan_figure(
@@ -82,10 +84,10 @@ def plan_figure(
         ax.plot(
             plan.raw_path[:, 0],
             plan.raw_path[:, 1],
-            color=PLAN_COLOR,
+            color=RAW_COLOR,
             linewidth=0.7,
             linestyle=(0, (1, 2)),
-            alpha=0.5,
+            alpha=0.8,
             gid="plan:raw",
             zorder=2,
         )
@@ -101,7 +103,7 @@ def plan_figure(
             gid="plan",
             zorder=2,
         )
-    handles = [
+    handles: list[Artist] = [
         Line2D([], [], color=TREE_COLOR, linewidth=1.0, label=f"{plan.planner} tree"),
         Line2D(
             [],
@@ -113,6 +115,19 @@ def plan_figure(
             label=f"plan ({plan.status.value}, {plan.length:.1f} m)",
         ),
     ]
+    if plan.simplified and plan.raw_path.shape[0]:
+        handles.append(
+            Line2D(
+                [],
+                [],
+                color=RAW_COLOR,
+                linewidth=0.7,
+                linestyle=(0, (1, 2)),
+                alpha=0.8,
+                label=f"raw {plan.planner} path, before simplifying "
+                f"({path_length(plan.raw_path):.1f} m)",
+            )
+        )
     for i, path in enumerate(replans):
         ax.plot(
             path[:, 0],
@@ -141,7 +156,7 @@ def plan_figure(
         draw_run_path(ax, "run", run, PATH_COLORS[0], f"driven: {outcome_text(run)}")
         handles.insert(0, next(h for h in ax.get_lines() if h.get_gid() == "path:run"))
     ax.legend(
-        handles=[*handles, *map_legend_handles()],
+        handles=[*handles, *map_legend_handles(spec, [run] if run is not None else [])],
         loc="upper left",
         bbox_to_anchor=(1.02, 1.0),
         borderaxespad=0.0,

@@ -112,13 +112,15 @@ class QuadKind:
 
         return {
             "path.png": figures.quad_path_figure(spec, results),
-            "position.png": figures.quad_position_figure(results),
-            "motion.png": figures.quad_motion_figure(results),
-            "lyapunov.png": figures.quad_lyapunov_figure(results),
+            "position.png": figures.quad_position_figure(results, map_name=spec.name),
+            "motion.png": figures.quad_motion_figure(results, map_name=spec.name),
+            "lyapunov.png": figures.quad_lyapunov_figure(results, map_name=spec.name),
         }
 
     def plan_figures(self, spec: MapSpec, plan: PlanResult) -> dict[str, Any]:
-        return {}  # no 3-D plan figure yet
+        from navstack.robots.quad import figures  # plotting only at the edge
+
+        return {"plan.png": figures.quad_plan_figure(spec, plan)}
 
     def mission_figures(
         self,
@@ -127,7 +129,15 @@ class QuadKind:
         sim: Any | None,
         replans: Sequence[Any] = (),
     ) -> dict[str, Any]:
-        return self.run_figures(spec, {"run": sim}) if sim is not None else {}
+        from navstack.robots.quad import figures  # plotting only at the edge
+
+        if sim is None:
+            return {}
+        label = "plan and execute" if plan is not None else "direct"
+        figs = self.run_figures(spec, {label: sim})
+        paths = [p for p in replans if p.shape[0]]
+        figs["path.png"] = figures.quad_path_figure(spec, {label: sim}, plan=plan, replans=paths)
+        return figs
 
     def movie(
         self,

@@ -8,7 +8,9 @@ drawn in the mapping's order, one column each where the figure has columns.
 Artists that tests and callers may want to find carry a ``gid``: ``"path:<label>"``,
 ``"avoidance:<label>"`` and ``"final:<label>"`` for the path lines, ``"unsafe"`` for each
 shaded ζ = 1 interval, ``"nu"``, ``"omega"``, ``"V"`` and ``"clearance"`` for the time series,
-``"boundary"`` for the zero line of the clearance plot and ``"min"`` for its minimum marker.
+``"boundary"`` for the zero line of the clearance plot, ``"min"`` for its minimum marker and
+``"min:label"`` for the minimum's annotation (above the axes, naming the obstacle). Legends
+list only what is drawn (:func:`map_legend_handles`).
 """
 
 from __future__ import annotations
@@ -27,7 +29,8 @@ from numpy.typing import NDArray
 from navstack.errors import ConfigError
 from navstack.robots.unicycle.result import SimResult
 from navstack.sim.status import ExitStatus
-from navstack.viz.map_artist import ASTERISK, GOAL_COLOR, START_COLOR, draw_map
+from navstack.viz.map_artist import ASTERISK, GOAL_COLOR, START_COLOR, draw_map, track_handle
+from navstack.viz.nearest import nearest_obstacle
 from navstack.world.spec import MapSpec
 
 PATH_COLORS = (
@@ -95,8 +98,9 @@ def _time_to_goal_text(result: SimResult) -> str:
     return f"goal not reached: {result.status.value.replace('_', ' ')} at t = {m.duration:.1f} s"
 
 
-def _column_title(label: str, result: SimResult) -> str:
-    return f"{label}\n{outcome_text(result)}"
+def _column_title(label: str, result: SimResult, map_name: str | None = None) -> str:
+    head = f"{map_name}: {label}" if map_name else label
+    return f"{head}\n{outcome_text(result)}"
 
 
 def _path_colors(n: int) -> list[str]:
@@ -137,32 +141,70 @@ def draw_run_path(ax: Axes, label: str, result: SimResult, color: str, legend_la
         )
 
 
-def map_legend_handles() -> list[Artist]:
-    """Proxy legend entries shared by every path plot."""
+def map_legend_handles(
+    spec: MapSpec,
+    results: Sequence[SimResult] = (),
+    *,
+    show_regions: bool = True,
+) -> list[Artist]:
+    """Proxy legend entries for what :func:`~navstack.viz.map_artist.draw_map` and
+    :func:`draw_run_path` drew, and nothing else.
+
+    Parameters
+    ----------
+    spec : MapSpec
+        The map drawn: "static obstacle" only if it has static obstacles, "unplanned
+        obstacle" only if it has unplanned ones, the track entry only if one moves.
+    results : sequence of SimResult
+        The runs drawn: "final position" only with a run, "avoidance (ζ = 1)" only if some
+        run has a ζ = 1 tick.
+    show_regions : bool
+        Whether avoidance regions were outlined.
+
+    Returns
+    -------
+    list of Artist
+        Legend proxies, each with its label.
+    """
     marker: dict[str, Any] = {
         "marker": ASTERISK,
         "markersize": 10,
         "markeredgewidth": 1.6,
         "linestyle": "none",
     }
-    return [
-        Line2D([], [], color=AVOIDANCE_COLOR, linewidth=2.6, label="avoidance (ζ = 1)"),
-        Line2D(
-            [],
-            [],
-            marker="o",
-            markersize=7,
-            markerfacecolor="white",
-            markeredgecolor="black",
-            linestyle="none",
-            label="final position",
-        ),
+    handles: list[Artist] = []
+    if any(bool(np.any(r.zeta)) for r in results):
+        handles.append(
+            Line2D([], [], color=AVOIDANCE_COLOR, linewidth=2.6, label="avoidance (ζ = 1)")
+        )
+    if any(r.ticks for r in results):
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker="o",
+                markersize=7,
+                markerfacecolor="white",
+                markeredgecolor="black",
+                linestyle="none",
+                label="final position",
+            )
+        )
+    handles += [
         Line2D([], [], color=START_COLOR, label="start", **marker),
         Line2D([], [], color=GOAL_COLOR, label="goal", **marker),
-        Patch(facecolor="black", label="static obstacle"),
-        Patch(facecolor="red", label="unplanned obstacle"),
-        Line2D([], [], color="gray", linestyle="--", linewidth=1.0, label="avoidance region"),
     ]
+    if spec.obstacles:
+        handles.append(Patch(facecolor="black", label="static obstacle"))
+    if spec.unplanned:
+        handles.append(Patch(facecolor="red", label="unplanned obstacle"))
+    if spec.motion:
+        handles.append(track_handle())
+    if show_regions and (spec.obstacles or spec.unplanned):
+        handles.append(
+            Line2D([], [], color="gray", linestyle="--", linewidth=1.0, label="avoidance region")
+        )
+    return handles
 
 
 def unsafe_handle() -> Patch:
@@ -217,7 +259,10 @@ def _plot_lyapunov(ax: Axes, result: SimResult, *, log: bool) -> None:
     set_time_limits(ax, result)
 
 
-def _plot_clearance(ax: Axes, result: SimResult) -> None:
+def _plot_clearance(ax: Axes, result: SimResult, spec: MapSpec | None = None) -> None:
+    """clearance − r over time; the minimum marked, and annotated above the axes (so the
+    text hides no data) with its value, its time and, given the map, the obstacle it was
+    measured to (gid ``"min:label"``)."""
     shade_unsafe(ax, result)
     margin = result.clearance - result.r
     ax.plot(result.t, margin, color="tab:blue", linewidth=1.2, gid="clearance")
@@ -243,17 +288,26 @@ def _plot_clearance(ax: Axes, result: SimResult) -> None:
             zorder=5,
             clip_on=False,
         )
-        right_half = t_min > 0.5 * float(result.t[-1])
+        what = f"min {m_min:+.3f} m at t = {t_min:.1f} s"
+        if spec is not None:
+            oid = nearest_obstacle(spec, tuple(result.state[k, :2]), t_min)
+            if oid is not None:
+                what += f", to {oid}"
+        span = max(float(result.t[-1]) + result.dt, result.dt)
+        frac = min(max(t_min / span, 0.2), 0.8)
         ax.annotate(
-            f"min {m_min:+.3f} m\nat t = {t_min:.1f} s",
+            what,
             xy=(t_min, m_min),
-            xytext=(-12 if right_half else 12, 24),
-            textcoords="offset points",
-            ha="right" if right_half else "left",
+            xycoords="data",
+            xytext=(frac, 1.02),
+            textcoords="axes fraction",
+            ha="center",
             va="bottom",
             fontsize=8,
-            bbox={"boxstyle": "round,pad=0.2", "facecolor": "white", "edgecolor": "none"},
-            arrowprops={"arrowstyle": "-", "color": "tab:red", "linewidth": 0.8},
+            color="tab:red",
+            arrowprops={"arrowstyle": "-", "color": "tab:red", "linewidth": 0.6, "alpha": 0.6},
+            annotation_clip=False,
+            gid="min:label",
         )
     ax.set_ylabel("clearance − r (m)")
     ax.grid(True, linewidth=0.3, alpha=0.6)
@@ -302,7 +356,7 @@ def path_figure(spec: MapSpec, results: Mapping[str, SimResult]) -> Figure:
         draw_run_path(ax, label, result, color, f"{label}: {outcome_text(result)}")
     run_handles = [h for h in ax.get_lines() if (h.get_gid() or "").startswith("path:")]
     ax.legend(
-        handles=[*run_handles, *map_legend_handles()],
+        handles=[*run_handles, *map_legend_handles(spec, list(results.values()))],
         loc="upper left",
         bbox_to_anchor=(1.02, 1.0),
         borderaxespad=0.0,
@@ -318,27 +372,32 @@ def _time_columns(
     height: float,
     plot: Callable[[Sequence[Axes], SimResult], None],
     handles: list[Artist],
+    map_name: str | None = None,
+    title_pad: float = 6.0,
 ) -> Figure:
-    """One column of ``rows`` time plots per run, titled by outcome, with a shared legend."""
+    """One column of ``rows`` time plots per run, titled by map, label and outcome, with a
+    shared legend."""
     _check(results)
     n = len(results)
     fig = Figure(figsize=(_COLUMN_WIDTH * n, height), layout="constrained")
     axes = _columns(fig, rows, n)
     for j, (label, result) in enumerate(results.items()):
         plot(list(axes[:, j]), result)
-        axes[0, j].set_title(_column_title(label, result), fontsize=10)
+        axes[0, j].set_title(_column_title(label, result, map_name), fontsize=10, pad=title_pad)
     _bottom_labels(list(axes[-1, :]))
     fig.legend(handles=handles, loc="outside lower center", ncols=len(handles), fontsize=8)
     return fig
 
 
-def velocity_figure(results: Mapping[str, SimResult]) -> Figure:
+def velocity_figure(results: Mapping[str, SimResult], *, map_name: str | None = None) -> Figure:
     """Forward and angular speed over time, one column per run (thesis Fig 3.1).
 
     Parameters
     ----------
     results : Mapping[str, SimResult]
         Runs by label, one column each in order.
+    map_name : str, optional
+        The map's name, put at the head of each column's title.
 
     Returns
     -------
@@ -352,17 +411,24 @@ def velocity_figure(results: Mapping[str, SimResult]) -> Figure:
         If ``results`` is empty.
     """
     return _time_columns(
-        results, 2, 5.2, lambda ax, res: _plot_velocity(ax[0], ax[1], res), [unsafe_handle()]
+        results,
+        2,
+        5.2,
+        lambda ax, res: _plot_velocity(ax[0], ax[1], res),
+        [unsafe_handle()],
+        map_name,
     )
 
 
-def lyapunov_figure(results: Mapping[str, SimResult]) -> Figure:
+def lyapunov_figure(results: Mapping[str, SimResult], *, map_name: str | None = None) -> Figure:
     """The Lyapunov function V(ε) of (2.17) over time, one column per run.
 
     Parameters
     ----------
     results : Mapping[str, SimResult]
         Runs by label, one column each in order.
+    map_name : str, optional
+        The map's name, put at the head of each column's title.
 
     Returns
     -------
@@ -377,24 +443,32 @@ def lyapunov_figure(results: Mapping[str, SimResult]) -> Figure:
     _check(results)
     log = _log_lyapunov(results)
     return _time_columns(
-        results, 1, 3.4, lambda ax, res: _plot_lyapunov(ax[0], res, log=log), [unsafe_handle()]
+        results,
+        1,
+        3.4,
+        lambda ax, res: _plot_lyapunov(ax[0], res, log=log),
+        [unsafe_handle()],
+        map_name,
     )
 
 
-def clearance_figure(results: Mapping[str, SimResult]) -> Figure:
+def clearance_figure(results: Mapping[str, SimResult], *, spec: MapSpec | None = None) -> Figure:
     """Clearance minus the avoidance radius over time, one column per run.
 
     Parameters
     ----------
     results : Mapping[str, SimResult]
         Runs by label, one column each in order.
+    spec : MapSpec, optional
+        The map of the runs: its name heads each column's title, and the annotation of the
+        minimum names the obstacle it was measured to.
 
     Returns
     -------
     matplotlib.figure.Figure
         ``clearance - r`` (m) with a dashed line at 0 (the avoidance-region boundary: below
         it the robot is inside the region), ζ = 1 intervals shaded and the minimum marked
-        and annotated.
+        and annotated above the axes (value, time, obstacle).
 
     Raises
     ------
@@ -405,7 +479,13 @@ def clearance_figure(results: Mapping[str, SimResult]) -> Figure:
         [], [], color="black", linestyle="--", linewidth=1.0, label="avoidance-region boundary"
     )
     return _time_columns(
-        results, 1, 3.6, lambda ax, res: _plot_clearance(ax[0], res), [boundary, unsafe_handle()]
+        results,
+        1,
+        3.8,
+        lambda ax, res: _plot_clearance(ax[0], res, spec),
+        [boundary, unsafe_handle()],
+        spec.name if spec is not None else None,
+        title_pad=18.0,
     )
 
 
@@ -460,7 +540,7 @@ def comparison_figure(spec: MapSpec, results: Mapping[str, SimResult]) -> Figure
                 ax.tick_params(labelleft=False)
                 ax.set_ylabel("")
         rows[2].set_xlabel(f"t (s)\n\n{_time_to_goal_text(result)}")
-    handles = [*map_legend_handles(), unsafe_handle()]
+    handles = [*map_legend_handles(spec, list(results.values())), unsafe_handle()]
     fig.legend(handles=handles, loc="outside lower center", ncols=4, fontsize=8)
     return fig
 

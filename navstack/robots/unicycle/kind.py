@@ -101,9 +101,9 @@ class UnicycleKind:
 
         return {
             "path.png": figures.path_figure(spec, results),
-            "velocities.png": figures.velocity_figure(results),
-            "lyapunov.png": figures.lyapunov_figure(results),
-            "clearance.png": figures.clearance_figure(results),
+            "velocities.png": figures.velocity_figure(results, map_name=spec.name),
+            "lyapunov.png": figures.lyapunov_figure(results, map_name=spec.name),
+            "clearance.png": figures.clearance_figure(results, spec=spec),
             "comparison.png": figures.comparison_figure(spec, results),
         }
 
@@ -131,9 +131,10 @@ class UnicycleKind:
             figs["components.png"] = viz.components_figure(
                 sim, reference_label="waypoint reference" if plan is not None else "goal"
             )
-            figs["velocities.png"] = figures.velocity_figure({"run": sim})
-            figs["lyapunov.png"] = figures.lyapunov_figure({"run": sim})
-            figs["clearance.png"] = figures.clearance_figure({"run": sim})
+            label = "plan and execute" if plan is not None else "controller alone"
+            figs["velocities.png"] = figures.velocity_figure({label: sim}, map_name=spec.name)
+            figs["lyapunov.png"] = figures.lyapunov_figure({label: sim}, map_name=spec.name)
+            figs["clearance.png"] = figures.clearance_figure({label: sim}, spec=spec)
         return figs
 
     def movie(

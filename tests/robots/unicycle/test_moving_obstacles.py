@@ -421,7 +421,7 @@ def test_figures_draw_moving_obstacles_at_t0_with_their_track() -> None:
     spec = load_map(ROOT / "maps" / "moving_field.yaml")
     ax = Figure().add_subplot(1, 1, 1)
     draw_map(ax, spec)
-    tracks = {line.get_gid(): line for line in ax.get_lines() if "track" in str(line.get_gid())}
+    tracks = {ln.get_gid(): ln for ln in ax.get_lines() if str(ln.get_gid()).startswith("track:")}
     assert set(tracks) == {f"track:{oid}" for oid in spec.motion}
     walker = tracks["track:walker-1"]
     assert walker.get_linestyle() == "--"
