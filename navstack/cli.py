@@ -411,6 +411,18 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument(
         "--list-planners", action="store_true", help="list the planner presets and exit"
     )
+    plan.add_argument(
+        "--compare",
+        default=None,
+        metavar="PRESET,...",
+        help="compare planner presets (e.g. rrt,rrtconnect,prmstar): each runs --runs times, "
+        "seeds --seed, --seed+1, ...; prints a table (success, time, length, with spread); "
+        "--out writes arena.log and arena.db (OMPL's benchmark format, for Planner Arena), "
+        "table.md, table.csv and comparison.png",
+    )
+    plan.add_argument(
+        "--runs", type=int, default=10, metavar="N", help="with --compare: runs per preset (10)"
+    )
 
     teleop_command.add_parser(sub)
     experiment_command.add_parser(sub)
@@ -635,6 +647,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.map is None:
         raise ConfigError("plan: give a map file (or --list-planners)")
     spec = _load(args)
+    if args.compare is not None:
+        return _compare_planners(args, spec)
     config = _preset(args)
     print(f"navstack plan: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m")
     progress = _progress_printer(config.time_budget)
@@ -650,6 +664,43 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     else:
         print(NO_FILES_HINT)
     return 0 if res.status is PlanStatus.EXACT else ExitStatus.PLANNER_FAILED.exit_code
+
+
+def _compare_planners(args: argparse.Namespace, spec: MapSpec) -> int:
+    """``navstack plan MAP --compare A,B,... --runs N``: the table, and the files with --out."""
+    from navstack.experiments.planner_report import TABLE_HEADER, table_rows
+    from navstack.experiments.planners import compare_planners, parse_presets, planner_stats
+
+    presets = parse_presets(args.compare)
+    print(
+        f"navstack plan: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m; comparing "
+        f"{', '.join(presets)}, {args.runs} runs each, seeds {args.seed}.."
+        f"{args.seed + args.runs - 1}"
+    )
+    results = compare_planners(
+        spec, presets, runs=args.runs, seed=args.seed, time_budget=args.time_budget
+    )
+    stats = planner_stats(results)
+    rows = [list(TABLE_HEADER), *table_rows(stats)]
+    widths = [max(len(r[k]) for r in rows) for k in range(len(TABLE_HEADER))]
+    for r in rows:
+        print("  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)))
+    if args.out is not None:
+        from navstack.experiments.planner_report import write_planner_comparison
+
+        files = write_planner_comparison(
+            args.out, spec, results, stats, seed=args.seed, time_budget=args.time_budget,
+            figures=not args.no_figures,
+        )  # fmt: skip
+        print(f"wrote {len(files)} files to {args.out}/")
+    else:
+        print(
+            NO_FILES_HINT.replace(
+                "metrics, per-tick CSVs and figures", "Planner Arena database, table and figure"
+            )
+        )
+    solved_any = any(s.solved for s in stats)
+    return 0 if solved_any else ExitStatus.PLANNER_FAILED.exit_code
 
 
 def _cmd_check(args: argparse.Namespace) -> int:

@@ -59,6 +59,9 @@ RUN_PROPERTIES: tuple[tuple[str, str, str], ...] = (
 )
 """(OMPL property name, type, database column) of every run."""
 
+PLANNER_PROPERTIES = RUN_PROPERTIES[:9]
+"""The planner's own run properties (no mission): time, solved, status, lengths, ..."""
+
 
 def _value(row: Mapping[str, Any], name: str, column: str) -> str:
     status = str(row.get("plan_status"))
@@ -85,6 +88,7 @@ def benchmark_log(
     seed: int,
     time_limit: float,
     setup: str,
+    run_properties: Sequence[tuple[str, str, str]] = RUN_PROPERTIES,
 ) -> str:
     """The text of one experiment in OMPL's benchmark log format.
 
@@ -102,6 +106,9 @@ def benchmark_log(
         Time limit per run, s.
     setup : str
         Free text describing the problem (OMPL puts the space information here).
+    run_properties : sequence of (name, type, column)
+        The per-run properties (default :data:`RUN_PROPERTIES`; a planner comparison without
+        a mission leaves out the mission's three).
     """
     ompl_version = _ompl_version()
     total = sum(float(r.get("planning_time") or 0.0) for _, runs in planners.values() for r in runs)
@@ -135,11 +142,11 @@ def benchmark_log(
         lines.append(name)
         lines.append(f"{len(settings)} common properties")
         lines += [f"{k} = {v}" for k, v in settings.items()]
-        lines.append(f"{len(RUN_PROPERTIES)} properties for each run")
-        lines += [f"{n} {t}" for n, t, _ in RUN_PROPERTIES]
+        lines.append(f"{len(run_properties)} properties for each run")
+        lines += [f"{n} {t}" for n, t, _ in run_properties]
         lines.append(f"{len(runs)} runs")
         for r in runs:
-            lines.append("".join(f"{_value(r, n, c)}; " for n, _, c in RUN_PROPERTIES))
+            lines.append("".join(f"{_value(r, n, c)}; " for n, _, c in run_properties))
         lines.append(".")
     return "\n".join(lines) + "\n"
 
