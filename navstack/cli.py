@@ -4,8 +4,10 @@ Verbs:
 
 - ``navstack run MAP``: plan with OMPL over the map's static obstacles, then drive the plan
   with the waypoint sequencer and the shared controller (``--no-plan``: the controller alone,
-  fed the final goal); write figures, metrics and per-tick CSVs to ``--out``; print a summary.
-- ``navstack plan MAP``: plan only; print the result, write the tree-and-path figure.
+  fed the final goal); write figures, metrics and per-tick CSVs to ``--out`` (``--animate``:
+  also an animated GIF); print a summary.
+- ``navstack plan MAP``: plan only; print the result, write the tree-and-path figure
+  (``--compare A,B --runs N``: compare planner presets, with a Planner Arena database).
 - ``navstack teleop MAP``: steer with the arrow keys in a live window (or ``--script FILE``
   headless); the shared controller keeps the robot safe.
 - ``navstack experiment NAME`` / ``--all``: regenerate a thesis figure from its spec in
