@@ -654,7 +654,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     config = _preset(args)
     print(f"navstack plan: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m")
     progress = _progress_printer(config.time_budget)
-    res = plan_map(spec, config, seed=args.seed, progress=progress)
+    turning = robot_for_map(spec.dim, None, spec.source).turning_radius(None)
+    res = plan_map(spec, config, seed=args.seed, progress=progress, turning_radius=turning)
     if progress is not None and sys.stderr.isatty():
         print(file=sys.stderr)
     print(_plan_summary(res))
@@ -680,7 +681,12 @@ def _compare_planners(args: argparse.Namespace, spec: MapSpec) -> int:
         f"{args.seed + args.runs - 1}"
     )
     results = compare_planners(
-        spec, presets, runs=args.runs, seed=args.seed, time_budget=args.time_budget
+        spec,
+        presets,
+        runs=args.runs,
+        seed=args.seed,
+        time_budget=args.time_budget,
+        turning_radius=robot_for_map(spec.dim, None, spec.source).turning_radius(None),
     )
     stats = planner_stats(results)
     rows = [list(TABLE_HEADER), *table_rows(stats)]

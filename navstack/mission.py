@@ -7,9 +7,10 @@ the unplanned ones too, and the controller learns of those only through its sens
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
+from navstack.errors import ConfigError
 from navstack.planning import PlannerConfig, PlanResult, PlanStatus
 from navstack.planning.margins import plan_with_margins
 from navstack.planning.ompl_planner import ProgressCallback
@@ -82,18 +83,30 @@ def plan_map(
     *,
     seed: int = 0,
     progress: ProgressCallback | None = None,
+    turning_radius: float | None = None,
 ) -> PlanResult:
     """Plan from the map's start to its goal over its static obstacles, lowering the margin
     where the start, the goal or the only passage needs it
-    (:func:`~navstack.planning.margins.plan_with_margins`)."""
+    (:func:`~navstack.planning.margins.plan_with_margins`). A Dubins or Reeds-Shepp preset
+    starts at the map's start heading; without a turning radius of its own it takes
+    ``turning_radius`` (m: the robot's, :meth:`RobotKind.turning_radius`)."""
+    cfg = config or PlannerConfig()
+    if cfg.state_space != "real" and cfg.turning_radius is None:
+        if turning_radius is None:
+            raise ConfigError(
+                f"planner state_space {cfg.state_space}: give the preset a turning_radius (this "
+                "robot has none)"
+            )
+        cfg = replace(cfg, turning_radius=turning_radius)
     return plan_with_margins(
         planner_world(spec),
         spec.start,
         spec.goal,
         radius=spec.robot_radius,
-        config=config,
+        config=cfg,
         seed=seed,
         progress=progress,
+        start_heading=spec.start_heading,
     )
 
 
@@ -153,7 +166,9 @@ def run_mission(
     if not use_planner:
         return MissionResult(plan=None, sim=kind.simulate(spec, run), robot=kind.name)
     seed = run.seed if planner_seed is None else planner_seed
-    result = plan_map(spec, planner, seed=seed, progress=progress)
+    result = plan_map(
+        spec, planner, seed=seed, progress=progress, turning_radius=kind.turning_radius(run)
+    )
     if result.status is not PlanStatus.EXACT:
         return MissionResult(plan=result, sim=None, robot=kind.name)
     follower = kind.follower(run)

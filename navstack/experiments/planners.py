@@ -44,6 +44,7 @@ def compare_planners(
     seed: int = 0,
     time_budget: float | None = None,
     progress: Callable[[str, int], None] | None = None,
+    turning_radius: float | None = None,
 ) -> dict[str, list[PlanResult]]:
     """Plan on ``spec`` with each preset ``runs`` times, seeds ``seed, seed + 1, ...``.
 
@@ -65,6 +66,8 @@ def compare_planners(
         Overrides every preset's budget, s.
     progress : callable, optional
         Called with (preset, runs done) after each run.
+    turning_radius : float, optional
+        The robot's turning radius, m, for Dubins / Reeds-Shepp presets without their own.
 
     Returns
     -------
@@ -80,7 +83,7 @@ def compare_planners(
     for name, config in configs.items():
         out[name] = []
         for i in range(runs):
-            out[name].append(plan_map(spec, config, seed=seed + i))
+            out[name].append(plan_map(spec, config, seed=seed + i, turning_radius=turning_radius))
             if progress is not None:
                 progress(name, i + 1)
     return out

@@ -13,6 +13,10 @@ MAX_TIME_BUDGET = 86400.0
 then stops at once)."""
 
 
+STATE_SPACES = ("real", "dubins", "reeds_shepp")
+"""The planner's state spaces: positions, or poses joined by Dubins / Reeds-Shepp curves."""
+
+
 @dataclass(frozen=True, kw_only=True)
 class PlannerConfig:
     """How to plan.
@@ -56,6 +60,14 @@ class PlannerConfig:
         Shorten the path with OMPL's simplifier (``simplifyMax``: shortcutting and vertex
         reduction until no gain, no time limit, so it is repeatable); the result is re-checked
         against the world and dropped (the raw path kept) if any state or segment is invalid.
+    state_space : {"real", "dubins", "reeds_shepp"}
+        ``"real"`` (default): positions only, straight segments. ``"dubins"`` (forward only)
+        or ``"reeds_shepp"`` (forward and reverse): 2-D poses (x, y, θ) joined by OMPL's
+        curves of bounded curvature, starting at the map's start heading, any goal heading
+        (:mod:`navstack.planning.turning`).
+    turning_radius : float or None
+        Smallest turning radius of the curves, m; ``None``: the robot's own (the unicycle:
+        its speed limit over its turn-rate limit), filled in by the caller.
     """
 
     algorithm: str = "rrt"
@@ -69,6 +81,8 @@ class PlannerConfig:
     goal_tolerance: float = 0.05
     simplify: bool = True
     params: tuple[tuple[str, float | int | bool], ...] = ()
+    state_space: str = "real"
+    turning_radius: float | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.algorithm, str):
@@ -89,6 +103,14 @@ class PlannerConfig:
             )
         if not (math.isfinite(self.margin) and self.margin >= 0):
             raise ConfigError(f"planner margin must be >= 0 m, got {self.margin}")
+        if self.state_space not in STATE_SPACES:
+            raise ConfigError(
+                f"planner state_space must be one of {', '.join(STATE_SPACES)}, got "
+                f"{self.state_space!r}"
+            )
+        r = self.turning_radius
+        if r is not None and not (math.isfinite(r) and r > 0):
+            raise ConfigError(f"planner turning_radius must be a positive number of m, got {r}")
         if self.iterations is not None and self.iterations < 1:
             raise ConfigError(f"planner iterations must be >= 1, got {self.iterations}")
         if self.iterations is not None and not counts_iterations(self.algorithm):

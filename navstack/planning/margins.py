@@ -15,7 +15,9 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from navstack.planning.config import PlannerConfig
-from navstack.planning.ompl_planner import PlanningError, ProgressCallback, hugs_bounds, plan
+from navstack.planning.ompl_planner import PlanningError, ProgressCallback, hugs_bounds
+from navstack.planning.ompl_planner import plan as plan_straight
+from navstack.planning.turning import plan_turning
 from navstack.planning.types import PlanResult, PlanStatus
 from navstack.world.fcl_world import World
 
@@ -37,8 +39,11 @@ def plan_with_margins(
     config: PlannerConfig | None = None,
     seed: int = 0,
     progress: ProgressCallback | None = None,
+    start_heading: float | None = None,
 ) -> PlanResult:
-    """:func:`~navstack.planning.ompl_planner.plan`, with the margin lowered where needed.
+    """:func:`~navstack.planning.ompl_planner.plan` (or, for a Dubins or Reeds-Shepp state
+    space, :func:`~navstack.planning.turning.plan_turning` from ``start_heading``, rad), with
+    the margin lowered where needed.
 
     Parameters are those of :func:`~navstack.planning.ompl_planner.plan`. Each margin gets the
     full time budget and the same seed.
@@ -56,6 +61,28 @@ def plan_with_margins(
         the bounds); the message names which, the obstacle and the distance.
     """
     cfg = config or PlannerConfig()
+    if cfg.state_space != "real":
+        if start_heading is None:
+            raise PlanningError(f"a {cfg.state_space} plan needs the start heading")
+        heading = float(start_heading)
+
+        def plan(
+            world: World,
+            start: Sequence[float],
+            goal: Sequence[float],
+            *,
+            radius: float,
+            config: PlannerConfig,
+            seed: int,
+            progress: ProgressCallback | None = None,
+            inset: float = 0.0,
+        ) -> PlanResult:
+            return plan_turning(
+                world, start, goal, start_heading=heading, radius=radius, config=config,
+                seed=seed, inset=inset,
+            )  # fmt: skip
+    else:
+        plan = plan_straight
     notes: list[str] = []
     last: PlanResult | None = None
     tries = margins(cfg)

@@ -197,6 +197,11 @@ def plan(
         radius.
     """
     cfg = config or PlannerConfig()
+    if cfg.state_space != "real":
+        raise PlanningError(
+            f"plan() joins positions by straight segments; a {cfg.state_space} state space is "
+            "planned by navstack.planning.turning.plan_turning (or plan_with_margins)"
+        )
     if world.bounds_low is None or world.bounds_high is None:
         raise PlanningError("the planner needs a world with bounds")
     dim = world.dim

@@ -25,7 +25,7 @@ PRESET_DIR = Path(__file__).resolve().parents[2] / "planners"
 """The repository's ``planners/`` folder."""
 
 _FIELDS = {f.name: f for f in dataclasses.fields(PlannerConfig)}
-_NULLABLE = {"range", "iterations"}
+_NULLABLE = {"range", "iterations", "turning_radius"}
 
 
 def preset_names(directory: Path = PRESET_DIR) -> list[str]:
@@ -45,9 +45,9 @@ def _value(source: str, key: str, value: Any) -> Any:
     kind = _FIELDS[key].type
     if value is None and key in _NULLABLE:
         return None
-    if key == "algorithm":
+    if key in ("algorithm", "state_space"):
         if not isinstance(value, str):
-            raise ConfigError(f"{source}: algorithm: expected a name, got {value!r}")
+            raise ConfigError(f"{source}: {key}: expected a name, got {value!r}")
         return value
     if key == "params":
         if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):

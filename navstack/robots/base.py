@@ -68,6 +68,11 @@ class RobotKind(Protocol):
         or the run's own target)."""
         ...
 
+    def turning_radius(self, run: Any | None) -> float | None:
+        """Its smallest turning radius for curvature-bounded plans (Dubins, Reeds-Shepp), m;
+        ``None`` for a robot that turns on the spot at any speed (the quad-rotor)."""
+        ...
+
     def check_assumptions(self, spec: MapSpec, run: Any) -> list[str]:
         """Every stated assumption of its safety claim that ``run`` on ``spec`` falls outside
         (one short line each; empty when inside)."""

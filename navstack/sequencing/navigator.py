@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -251,9 +251,12 @@ class Navigator:
         start = tuple(float(v) for v in position[: spec.dim])
         seed = self.seed + len(self.replans)
         self._mark = None
+        config = self.planner
+        if config.state_space != "real":  # the goal source sees no heading: straight replans
+            config = replace(config, state_space="real", turning_radius=None)
         try:
             res = plan_with_margins(
-                world, start, spec.goal, radius=spec.robot_radius, config=self.planner, seed=seed
+                world, start, spec.goal, radius=spec.robot_radius, config=config, seed=seed
             )
         except PlanningError:
             self.replans.append(self._record(t, reason, "error", math.nan, math.nan, None))

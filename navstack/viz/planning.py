@@ -48,6 +48,16 @@ REPLAN_COLOR = "tab:purple"
 """Colour of the paths found by replanning."""
 
 
+MAX_MARKED_WAYPOINTS = 60
+"""Paths with more vertices than this (a sampled curve) are drawn without waypoint dots."""
+
+
+def waypoint_marker(path: NDArray[np.float64]) -> str:
+    """``"o"`` for a path of waypoints, ``""`` for a densely sampled curve (Dubins,
+    Reeds-Shepp), whose dots would hide the line."""
+    return "o" if path.shape[0] <= MAX_MARKED_WAYPOINTS else ""
+
+
 def plan_figure(
     spec: MapSpec,
     plan: PlanResult,
@@ -98,7 +108,7 @@ def plan_figure(
             color=PLAN_COLOR,
             linewidth=1.0,
             linestyle=":",
-            marker="o",
+            marker=waypoint_marker(plan.path),
             markersize=3,
             gid="plan",
             zorder=2,
@@ -110,7 +120,7 @@ def plan_figure(
             [],
             color=PLAN_COLOR,
             linestyle=":",
-            marker="o",
+            marker=waypoint_marker(plan.path),
             markersize=3,
             label=f"plan ({plan.status.value}, {plan.length:.1f} m)",
         ),

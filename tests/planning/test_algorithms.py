@@ -4,6 +4,7 @@ planners, which solve in threads of their own, never deadlock on a progress call
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 from dataclasses import replace
@@ -26,7 +27,7 @@ FIELD = load_map(ROOT / "maps" / "obstacle_field.yaml")
 @pytest.mark.parametrize("name", preset_names())
 def test_every_bundled_preset_plans_an_exact_path_that_keeps_r_plus_margin(name: str) -> None:
     cfg = replace(load_preset(name), time_budget=min(load_preset(name).time_budget, 0.5))
-    res = plan_map(FIELD, cfg, seed=1)
+    res = plan_map(FIELD, cfg, seed=1, turning_radius=1.5 / math.pi)  # Dubins, Reeds-Shepp
     assert res.status is PlanStatus.EXACT, name
     world = World.from_map(FIELD)
     assert path_is_valid(world, res.path, FIELD.robot_radius + res.margin)

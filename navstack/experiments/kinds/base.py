@@ -305,14 +305,18 @@ def placed_motion(placed: object) -> dict[str, Motion]:
 def planner_fingerprint(config: PlannerConfig | None) -> dict[str, Any] | None:
     """A planner preset as JSON-ready data for a spec hash, without ``adapt_margin`` (lowering
     the margin only changes a trial whose plan fails at the preset's margin: the committed
-    studies had none, and keep their hashes) and without empty ``params`` (a preset that sets
-    no OMPL parameter keeps the hash it had before parameters existed)."""
+    studies had none, and keep their hashes), without empty ``params`` (a preset that sets
+    no OMPL parameter keeps the hash it had before parameters existed) and without the default
+    state space (likewise)."""
     if config is None:
         return None
     d = asdict(config)
     d.pop("adapt_margin", None)
     if not d.get("params"):
         d.pop("params", None)
+    if d.get("state_space") == "real" and d.get("turning_radius") is None:
+        d.pop("state_space", None)  # straight segments: the hash it had before curves existed
+        d.pop("turning_radius", None)
     return d
 
 

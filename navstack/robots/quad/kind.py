@@ -95,6 +95,9 @@ class QuadKind:
     ) -> QuadResult:
         return run_quad(spec, run, goal)
 
+    def turning_radius(self, run: QuadRunSpec | None) -> float | None:
+        return None  # holonomic in translation: no curvature bound
+
     def check_assumptions(self, spec: MapSpec, run: QuadRunSpec) -> list[str]:
         return check_quad(spec, run)
 

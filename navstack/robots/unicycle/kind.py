@@ -10,6 +10,7 @@ from typing import Any
 from navstack.planning.types import PlanResult
 from navstack.robots.unicycle.assumptions import check_unicycle
 from navstack.robots.unicycle.laws import LAWS
+from navstack.robots.unicycle.model import UnicycleConfig
 from navstack.robots.unicycle.result import SimResult
 from navstack.robots.unicycle.scenario import LAYERS, RunSpec, run_unicycle
 from navstack.sequencing.follower import FollowerConfig
@@ -83,6 +84,11 @@ class UnicycleKind:
 
     def simulate(self, spec: MapSpec, run: RunSpec, goal: GoalSource | None = None) -> SimResult:
         return run_unicycle(spec, run, goal=goal)
+
+    def turning_radius(self, run: RunSpec | None) -> float | None:
+        """ν_max / ω_max of its model's limits (the tightest circle at full speed), m."""
+        robot = run.robot if run is not None else UnicycleConfig()
+        return robot.v_limit / robot.omega_limit
 
     def check_assumptions(self, spec: MapSpec, run: RunSpec) -> list[str]:
         return check_unicycle(spec, run)

@@ -38,6 +38,7 @@ from navstack.viz.animation.movie import (
     zeta_color,
 )
 from navstack.viz.map_artist import draw_map
+from navstack.viz.planning import waypoint_marker
 from navstack.world.spec import MapSpec
 
 _MODES = ("tracking", "avoidance", "blocked")
@@ -95,7 +96,8 @@ def unicycle_movie(
     paths: list[tuple[float, Artist]] = []
     if plan is not None and plan.path.shape[0]:
         (line,) = ax.plot(
-            plan.path[:, 0], plan.path[:, 1], color=PLAN_COLOR, linestyle=":", marker="o",
+            plan.path[:, 0], plan.path[:, 1], color=PLAN_COLOR, linestyle=":",
+            marker=waypoint_marker(plan.path),
             markersize=3, linewidth=1.0, gid="plan", zorder=2.2,
         )  # fmt: skip
         paths.append((-math.inf, line))

@@ -1,0 +1,10 @@
+description: "RRT over OMPL's Dubins curves (forward only, the robot's turning radius ν_max/ω_max), stop at the first path, simplified; replans are straight"
+algorithm: rrt
+state_space: dubins
+turning_radius: null
+goal_bias: 0.05
+time_budget: 10.0
+stop_at_first: true
+margin: 0.25
+goal_tolerance: 0.05
+simplify: true
