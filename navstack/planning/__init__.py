@@ -1,7 +1,9 @@
 """Global planning over the static map.
 
-Contract: :func:`plan` (OMPL RRT / RRT*, in :mod:`navstack.planning.ompl_planner`, the only
-module that imports ompl) takes a :class:`~navstack.world.World` built from the **static**
+Contract: :func:`plan` (OMPL RRT / RRT* and the other geometric planners, in
+:mod:`navstack.planning.ompl_planner`; curves of bounded curvature in
+:mod:`navstack.planning.turning`, reached through
+:func:`~navstack.planning.margins.plan_with_margins`) takes a :class:`~navstack.world.World` built from the **static**
 obstacles only, a start, a goal, the avoidance radius r and a :class:`PlannerConfig`, and
 returns a :class:`PlanResult` (status exact / approximate / failed, the path as a numpy array,
 timings, the search tree). Every state and segment of a returned path keeps ``r + margin``
