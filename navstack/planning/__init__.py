@@ -3,12 +3,13 @@
 Contract: :func:`plan` (OMPL RRT / RRT* and the other geometric planners, in
 :mod:`navstack.planning.ompl_planner`; curves of bounded curvature in
 :mod:`navstack.planning.turning`, reached through
-:func:`~navstack.planning.margins.plan_with_margins`) takes a :class:`~navstack.world.World` built from the **static**
-obstacles only, a start, a goal, the avoidance radius r and a :class:`PlannerConfig`, and
-returns a :class:`PlanResult` (status exact / approximate / failed, the path as a numpy array,
-timings, the search tree). Every state and segment of a returned path keeps ``r + margin``
-from every static obstacle. The same seed gives the same path. Presets by name live in the
-repository's ``planners/`` folder (:func:`load_preset`).
+:func:`~navstack.planning.margins.plan_with_margins`) takes a
+:class:`~navstack.world.World` built from the **static** obstacles only, a start, a goal, the
+avoidance radius r and a :class:`PlannerConfig`, and returns a :class:`PlanResult` (status
+exact / approximate / failed, the path as a numpy array, timings, the search tree). Every
+state and segment of a returned path keeps ``r + margin`` from every static obstacle. The same
+seed gives the same path. Presets by name live in the repository's ``planners/`` folder
+(:func:`load_preset`).
 """
 
 from navstack.planning.algorithms import ALGORITHMS
