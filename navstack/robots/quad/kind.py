@@ -95,6 +95,9 @@ class QuadKind:
     ) -> QuadResult:
         return run_quad(spec, run, goal)
 
+    def turning_radius(self, run: QuadRunSpec | None) -> float | None:
+        return None  # holonomic in translation: no curvature bound
+
     def check_assumptions(self, spec: MapSpec, run: QuadRunSpec) -> list[str]:
         return check_quad(spec, run)
 
@@ -112,13 +115,15 @@ class QuadKind:
 
         return {
             "path.png": figures.quad_path_figure(spec, results),
-            "position.png": figures.quad_position_figure(results),
-            "motion.png": figures.quad_motion_figure(results),
-            "lyapunov.png": figures.quad_lyapunov_figure(results),
+            "position.png": figures.quad_position_figure(results, map_name=spec.name),
+            "motion.png": figures.quad_motion_figure(results, map_name=spec.name),
+            "lyapunov.png": figures.quad_lyapunov_figure(results, map_name=spec.name),
         }
 
     def plan_figures(self, spec: MapSpec, plan: PlanResult) -> dict[str, Any]:
-        return {}  # no 3-D plan figure yet
+        from navstack.robots.quad import figures  # plotting only at the edge
+
+        return {"plan.png": figures.quad_plan_figure(spec, plan)}
 
     def mission_figures(
         self,
@@ -127,4 +132,29 @@ class QuadKind:
         sim: Any | None,
         replans: Sequence[Any] = (),
     ) -> dict[str, Any]:
-        return self.run_figures(spec, {"run": sim}) if sim is not None else {}
+        from navstack.robots.quad import figures  # plotting only at the edge
+
+        if sim is None:
+            return {}
+        label = "plan and execute" if plan is not None else "direct"
+        figs = self.run_figures(spec, {label: sim})
+        paths = [p for p in replans if p.shape[0]]
+        figs["path.png"] = figures.quad_path_figure(spec, {label: sim}, plan=plan, replans=paths)
+        return figs
+
+    def movie(
+        self,
+        spec: MapSpec,
+        run: QuadRunSpec,
+        sim: Any,
+        plan: PlanResult | None = None,
+        replans: Sequence[Any] = (),
+        max_frames: int = 200,
+    ) -> Any:
+        from navstack.robots.quad.assumptions import quad_sensing_range
+        from navstack.viz.animation.quad import quad_movie  # plotting only at the edge
+
+        return quad_movie(
+            spec, sim, sensing_range=quad_sensing_range(spec, run), plan=plan, replans=replans,
+            max_frames=max_frames,
+        )  # fmt: skip

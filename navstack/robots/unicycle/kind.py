@@ -10,6 +10,7 @@ from typing import Any
 from navstack.planning.types import PlanResult
 from navstack.robots.unicycle.assumptions import check_unicycle
 from navstack.robots.unicycle.laws import LAWS
+from navstack.robots.unicycle.model import UnicycleConfig
 from navstack.robots.unicycle.result import SimResult
 from navstack.robots.unicycle.scenario import LAYERS, RunSpec, run_unicycle
 from navstack.sequencing.follower import FollowerConfig
@@ -84,6 +85,11 @@ class UnicycleKind:
     def simulate(self, spec: MapSpec, run: RunSpec, goal: GoalSource | None = None) -> SimResult:
         return run_unicycle(spec, run, goal=goal)
 
+    def turning_radius(self, run: RunSpec | None) -> float | None:
+        """ν_max / ω_max of its model's limits (the tightest circle at full speed), m."""
+        robot = run.robot if run is not None else UnicycleConfig()
+        return robot.v_limit / robot.omega_limit
+
     def check_assumptions(self, spec: MapSpec, run: RunSpec) -> list[str]:
         return check_unicycle(spec, run)
 
@@ -101,9 +107,9 @@ class UnicycleKind:
 
         return {
             "path.png": figures.path_figure(spec, results),
-            "velocities.png": figures.velocity_figure(results),
-            "lyapunov.png": figures.lyapunov_figure(results),
-            "clearance.png": figures.clearance_figure(results),
+            "velocities.png": figures.velocity_figure(results, map_name=spec.name),
+            "lyapunov.png": figures.lyapunov_figure(results, map_name=spec.name),
+            "clearance.png": figures.clearance_figure(results, spec=spec),
             "comparison.png": figures.comparison_figure(spec, results),
         }
 
@@ -131,10 +137,27 @@ class UnicycleKind:
             figs["components.png"] = viz.components_figure(
                 sim, reference_label="waypoint reference" if plan is not None else "goal"
             )
-            figs["velocities.png"] = figures.velocity_figure({"run": sim})
-            figs["lyapunov.png"] = figures.lyapunov_figure({"run": sim})
-            figs["clearance.png"] = figures.clearance_figure({"run": sim})
+            label = "plan and execute" if plan is not None else "controller alone"
+            figs["velocities.png"] = figures.velocity_figure({label: sim}, map_name=spec.name)
+            figs["lyapunov.png"] = figures.lyapunov_figure({label: sim}, map_name=spec.name)
+            figs["clearance.png"] = figures.clearance_figure({label: sim}, spec=spec)
         return figs
+
+    def movie(
+        self,
+        spec: MapSpec,
+        run: RunSpec,
+        sim: Any,
+        plan: PlanResult | None = None,
+        replans: Sequence[Any] = (),
+        max_frames: int = 200,
+    ) -> Any:
+        from navstack.viz.animation.unicycle import unicycle_movie  # plotting only at the edge
+
+        return unicycle_movie(
+            spec, sim, sensing_range=run.sensor_range, plan=plan, replans=replans,
+            max_frames=max_frames,
+        )  # fmt: skip
 
 
 def suggested_duration(result: PlanResult | None, *, floor: float = 120.0) -> float:
