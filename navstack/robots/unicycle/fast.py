@@ -120,7 +120,12 @@ N_S = 13
 
 # mutable state (``si``) layout, integers
 J_K, J_M_ZETA, J_STALL_COUNT, J_STALL_INDEX, J_N_ACTIVE, J_PRIMARY, J_SIDE = 0, 1, 2, 3, 4, 5, 6
-N_J = 7
+J_STOP = 7
+N_J = 8
+
+STOP_PYTHON, STOP_REFRESH = 0, 1
+"""Why :func:`run_ticks` stopped (``si[J_STOP]``): the next tick is the Python loop's, or only
+the neighbour list needs its broad phase (then the compiled ticks go on)."""
 
 
 @kernel
@@ -204,7 +209,7 @@ def run_ticks(
     Returns
     -------
     int
-        Ticks completed in this call.
+        Ticks completed in this call (``si[J_STOP]`` says why it stopped).
     """
     dt = fs[F_DT]
     rng_ = fs[F_RANGE]
@@ -227,6 +232,7 @@ def run_ticks(
     fl = follow.copy()
     here = np.empty(2)
     done = 0
+    si[J_STOP] = STOP_PYTHON
     while True:
         k = si[J_K]
         if k + 1 >= n_max:
@@ -264,7 +270,8 @@ def run_ticks(
         # the neighbour list: still valid here (else the broad phase, Python's)
         moved = hypot2(x - fs[F_NB_X], y - fs[F_NB_Y])
         if not rng_ + moved + 0.0 <= fs[F_NB_RADIUS] - SLACK:
-            break
+            si[J_STOP] = STOP_REFRESH
+            return done
         q[0], q[1] = x, y
         m = within_range(
             q, rng_, cand, is_[I_N_CAND], kind, param, ring, verts, offset, out_d, out_pt, out_row
@@ -502,17 +509,26 @@ class FastLoop:
         sides = mem.sides.copy()
         tb = world.piece_table
         rec = part.recorder
-        done = int(
-            run_ticks(
-                fs, is_, st, si, self.controller.params, part.deltas, part.rng, nb.indices,
-                tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
-                self.row_key, self.row_new, world.piece_rows, path, cum, follow,
-                sides, self.active, sim.stall_ring,
-                rec.t, rec.state, rec.command, rec.v_nominal, rec.zeta, rec.mode,
-                rec.lyapunov, rec.error, rec.clearance, rec.goal_distance, rec.goal,
-                rec.goal_index, rec.waypoint_distance, rec.target,
-            )
-        )  # fmt: skip
+        done = 0
+        while True:
+            done += int(
+                run_ticks(
+                    fs, is_, st, si, self.controller.params, part.deltas, part.rng, nb.indices,
+                    tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
+                    self.row_key, self.row_new, world.piece_rows, path, cum, follow,
+                    sides, self.active, sim.stall_ring,
+                    rec.t, rec.state, rec.command, rec.v_nominal, rec.zeta, rec.mode,
+                    rec.lyapunov, rec.error, rec.clearance, rec.goal_distance, rec.goal,
+                    rec.goal_index, rec.waypoint_distance, rec.target,
+                )
+            )  # fmt: skip
+            if si[J_STOP] != STOP_REFRESH:
+                break
+            # the broad phase where the next tick stands (what World.within would do), then on
+            t = int(si[J_K]) * cfg.dt
+            nb.refresh((float(st[S_X]), float(st[S_Y])), fs[F_RANGE], t)
+            fs[F_NB_RADIUS], fs[F_NB_X], fs[F_NB_Y] = nb.radius, nb.origin[0], nb.origin[1]
+            is_[I_N_CAND] = nb.count
         if done == 0:
             return 0
         self.ticks += done
