@@ -4,8 +4,8 @@ Measures, in one process (CPU time, ``time.process_time``: the machine is shared
 time means little):
 
 - the closed-loop tick of the Bug Trap mission (RRT plan, path following, replanning, the
-  saturation law; seed 0), the median over ``--repeats`` missions of CPU per tick (planning
-  subtracted; replanning stays in);
+  saturation law; seed 0), the median over ``--repeats`` missions of the CPU of
+  ``Simulation.run`` per tick (the first plan is outside it; replanning stays in);
 - its split, timed inside one more mission so the parts add up: the compiled loop's ticks
   (:mod:`navstack.robots.unicycle.fast`), the ticks the Python loop runs (broad-phase
   refreshes, the navigator's checks and replans, the last tick) and the rest;
@@ -32,7 +32,6 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 from typing import Any
 
@@ -61,12 +60,13 @@ def _met(ok: bool) -> str:
 
 
 def mission(spec: MapSpec) -> tuple[SimResult, float]:
-    """One Bug Trap mission: its run and its closed-loop CPU time, s (planning subtracted)."""
-    t0 = time.process_time()
-    res = run_mission(spec, RunSpec(seed=0), extend_duration=True)
-    cpu = time.process_time() - t0
+    """One Bug Trap mission: its run and the CPU time of its closed loop, s
+    (``Simulation.run``: the first plan is not in it; replanning is)."""
+    spent: dict[str, float] = {}
+    with timed(Simulation, "run", spent):
+        res = run_mission(spec, RunSpec(seed=0), extend_duration=True)
     assert res.plan is not None and isinstance(res.sim, SimResult)
-    return res.sim, cpu - res.plan.planning_time - res.plan.simplify_time
+    return res.sim, spent["run"]
 
 
 def split(spec: MapSpec) -> tuple[float, dict[str, float], int, int]:
@@ -75,8 +75,8 @@ def split(spec: MapSpec) -> tuple[float, dict[str, float], int, int]:
 
     The parts add up to the tick: the compiled loop's calls (``FastLoop.__call__``: the ticks
     of :func:`navstack.robots.unicycle.fast.run_ticks` and their set-up), the ticks the Python
-    loop ran (``Simulation.step``: broad-phase refreshes, the navigator's checks and replans,
-    the last tick), and the rest (``Simulation.run`` itself, the result).
+    loop ran (``Simulation.step``: the navigator's checks and replans, the last tick), and the
+    rest of ``Simulation.run`` (its own loop, the result).
     """
     spent: dict[str, float] = {}
     compiled = [0]
