@@ -46,33 +46,6 @@ def _dl_mul(x: float, y: float) -> tuple[float, float]:
 
 
 @kernel
-def _norm2(a: float, b: float, mx: float) -> float:
-    """CPython's ``vector_norm`` for two finite values, ``0 < mx = max(|a|, |b|)``."""
-    _, e = math.frexp(mx)
-    scale = math.ldexp(1.0, -e)
-    csum = 1.0
-    frac1 = 0.0
-    frac2 = 0.0
-    for x in (a * scale, b * scale):
-        hi, lo = _dl_mul(x, x)
-        s = csum + hi
-        z = s - csum
-        frac2 += hi - z
-        csum = s
-        frac1 += lo
-    h = math.sqrt(csum - 1.0 + (frac1 + frac2))
-    hi, lo = _dl_mul(-h, h)
-    s = csum + hi
-    z = s - csum
-    frac2 += hi - z
-    csum = s
-    frac1 += lo
-    x = csum - 1.0 + (frac1 + frac2)
-    h += x / (2.0 * h)
-    return h / scale
-
-
-@kernel
 def hypot2(a: float, b: float) -> float:
     """``sqrt(a² + b²)`` exactly as CPython's ``math.hypot(a, b)`` computes it.
 
@@ -87,29 +60,28 @@ def hypot2(a: float, b: float) -> float:
         The length, in the units of ``a`` and ``b``; ``inf`` if either is infinite, NaN if
         either is NaN and neither infinite.
     """
-    a = abs(a)
-    b = abs(b)
-    if math.isinf(a) or math.isinf(b):
-        return math.inf
-    if math.isnan(a) or math.isnan(b):
-        return math.nan
-    mx = a if a > b else b
-    if mx == 0.0:
-        return mx
-    if mx < _TINY:  # frexp exponent below -1023: scale up first, as CPython does
-        return _DBL_MIN * _norm2(a / _DBL_MIN, b / _DBL_MIN, mx / _DBL_MIN)
-    return _norm2(a, b, mx)
+    # a zero third leg changes no step of CPython's algorithm: hypot(a, b) == hypot(a, b, 0)
+    return norm3(a, b, 0.0)
 
 
 @kernel
 def norm3(a: float, b: float, c: float) -> float:
     """``sqrt(a² + b² + c²)`` exactly as CPython's ``math.hypot(a, b, c)`` (and so
-    ``math.dist`` in 3-D) computes it (finite arguments; any units)."""
+    ``math.dist`` in 3-D) computes it (any units; ``inf`` if a leg is infinite, else NaN if
+    one is NaN).
+
+    CPython's ``vector_norm``: lossless scaling by a power of two, Dekker's exact products, a
+    compensated sum, one differential correction step.
+    """
     a, b, c = abs(a), abs(b), abs(c)
+    if math.isinf(a) or math.isinf(b) or math.isinf(c):
+        return math.inf
+    if math.isnan(a) or math.isnan(b) or math.isnan(c):
+        return math.nan
     mx = max(a, b, c)
     if mx == 0.0:
         return mx
-    if mx < _TINY:
+    if mx < _TINY:  # frexp exponent below -1023: scale up first, as CPython does
         return _DBL_MIN * norm3(a / _DBL_MIN, b / _DBL_MIN, c / _DBL_MIN)
     _, e = math.frexp(mx)
     scale = math.ldexp(1.0, -e)

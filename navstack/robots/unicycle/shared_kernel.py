@@ -472,6 +472,17 @@ def _handover(
 
 
 @kernel
+def _near_either(
+    x: float, y: float, theta: float, theta_g: float, qx: float, qy: float, rr: float, reach: float
+) -> bool:
+    """Whether the current or the goal heading comes within ``rr`` of the point ``q``."""
+    q = (qx, qy)
+    return heading_unsafe((x, y), theta, q, rr, reach) or heading_unsafe(
+        (x, y), theta_g, q, rr, reach
+    )
+
+
+@kernel
 def _has(keys: NDArray[np.int64], key: int) -> bool:
     return bool((keys == key).any())
 
@@ -560,16 +571,10 @@ def shared_step(
                 break
         if zeta:
             for i in range(n):
-                q = (pts[i, 0], pts[i, 1])
-                flags[i] = heading_unsafe((x, y), theta, q, rr, reach) or heading_unsafe(
-                    (x, y), theta_g, q, rr, reach
-                )
+                flags[i] = _near_either(x, y, theta, theta_g, pts[i, 0], pts[i, 1], rr, reach)
     else:
         for i in range(n):
-            q = (pts[i, 0], pts[i, 1])
-            flags[i] = heading_unsafe((x, y), theta, q, rr, reach) or heading_unsafe(
-                (x, y), theta_g, q, rr, reach
-            )
+            flags[i] = _near_either(x, y, theta, theta_g, pts[i, 0], pts[i, 1], rr, reach)
             if flags[i]:
                 zeta = 1
     binding = np.empty(n, dtype=np.int64)
@@ -605,10 +610,7 @@ def shared_step(
             wide = rr + hyst
             for i in range(n):
                 if not flags[i] and _has(m_active, keys[i]):
-                    q = (pts[i, 0], pts[i, 1])
-                    flags[i] = heading_unsafe((x, y), theta, q, wide, reach) or heading_unsafe(
-                        (x, y), theta_g, q, wide, reach
-                    )
+                    flags[i] = _near_either(x, y, theta, theta_g, pts[i, 0], pts[i, 1], wide, reach)
         for i in range(n):
             if flags[i]:
                 active[n_act] = i
