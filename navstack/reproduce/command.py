@@ -10,7 +10,13 @@ from typing import Any
 from navstack.errors import UnknownNameError
 from navstack.outpaths import check_folder, path_arg
 from navstack.registry import unknown_name_message
-from navstack.reproduce.report import claims_tally, write_experiment, write_index
+from navstack.reproduce.report import (
+    claims_tally,
+    summary_line,
+    thesis_tally,
+    write_experiment,
+    write_index,
+)
 from navstack.reproduce.runner import ExperimentResult, RunOutcome, run_experiment
 from navstack.reproduce.spec import ExperimentSpec, load_experiment
 from navstack.text import printable
@@ -29,9 +35,11 @@ examples:
   navstack experiment --all --out out/experiments
       every figure and its numbers in one go
 
-Each experiment writes out/experiments/<name>/report.md (the claims as numbers, the metrics
-table, the figures), claims.json, metrics.csv and one folder per run. Exit code 0 when every
-claim holds, 8 when one fails (the report says which), 2 for a bad spec or name.
+Each experiment writes out/experiments/<name>/report.md (the guarantees as numbers, the
+thesis's stated results with their quotes, held or not reproduced and why, the metrics table,
+the figures), claims.json, metrics.csv, sweep.csv/sweep.png when the spec sweeps a setting,
+and one folder per run. Exit code 0 when every guarantee holds, 8 when one fails (the report
+says which; a thesis result not reproduced does not fail the run), 2 for a bad spec or name.
 """
 
 
@@ -56,8 +64,10 @@ def add_parser(subparsers: Any) -> None:
         "experiment",
         help="regenerate a thesis figure from its spec in experiments/ and check its claims",
         description="Run an experiment spec (one per thesis figure, in experiments/): every "
-        "run it lists, its figures, a metrics table, and each claim of the thesis turned into "
-        "a number that holds or fails.",
+        "run it lists, its figures, a metrics table, each guarantee of the package as a number "
+        "that holds or fails, and each result the thesis states for the figure as holds or not "
+        "reproduced (with the reason and, where a sweep finds one, the condition under which "
+        "it holds).",
         epilog=_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -102,15 +112,20 @@ def run(args: argparse.Namespace) -> int:
         result = run_experiment(spec, on_run=progress)
         for c in result.claims:
             print(f"  {'ok  ' if c.holds else 'FAIL'} {c.text()}")
+        conditions = {id(c.claim): c for c in result.conditions}
+        for c in result.thesis:
+            print(f"  thesis {c.text()}")
+            if id(c.claim) in conditions:
+                print(f"    condition: {conditions[id(c.claim)].text()}")
         folder = args.out / spec.name
         files = write_experiment(folder, result, figures=not args.no_figures)
         print(f"  wrote {len(files)} files to {folder}/")
         results.append(result)
         if not result.all_hold:
             failed.append(spec.name)
-    held, total = claims_tally(results)
+    summary = summary_line(*claims_tally(results), *thesis_tally(results))
     index = write_index(args.out, results)
-    print(f"{held}/{total} claims hold in {len(results)} experiment(s); index: {index[0]}")
+    print(f"{summary} in {len(results)} experiment(s); index: {index[0]}")
     if failed:
         print(f"claims failed in: {', '.join(failed)}", file=sys.stderr)
         return EXIT_CLAIM_FAILED

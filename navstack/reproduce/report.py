@@ -1,9 +1,11 @@
 """Writing an experiment's report folder: per-run outputs, a metrics table, the claims.
 
-Layout of ``out/<experiment>/``: ``report.md`` (what was run, the metrics table, each claim as
-a number with holds/FAILS, the figures), ``claims.json``, ``metrics.csv``, a ``runs.png``
-overview for multi-run unicycle experiments, and one sub-folder per run with that run's own
-outputs (figures, ticks, metrics).
+Layout of ``out/<experiment>/``: ``report.md`` (what was run, the metrics table, each
+guarantee as a number with holds/FAILS, each thesis result with its quote and holds / not
+reproduced and the reason, the conditions found by the sweep, the figures), ``claims.json``,
+``metrics.csv``, ``sweep.csv`` and ``sweep.png`` when the spec sweeps a setting, a
+``runs.png`` overview for multi-run unicycle experiments, and one sub-folder per run with that
+run's own outputs (figures, ticks, metrics).
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from navstack.outputs import json_ready
-from navstack.reproduce.runner import ExperimentResult, RunOutcome
+from navstack.reproduce.runner import ClaimResult, ConditionResult, ExperimentResult, RunOutcome
 from navstack.world.mapfile import load_map
 
 TABLE_COLUMNS = (
@@ -116,24 +118,16 @@ def write_experiment(out: Path, result: ExperimentResult, *, figures: bool = Tru
         for label, run in result.runs.items():
             w.writerow([label, *(run.metrics.get(c, "") for c in columns)])
     written.append(p)
+    if result.sweep is not None:
+        written += _write_sweep(out, result, figures)
     p = out / "claims.json"
+    conditions = {id(c.claim): c for c in result.conditions}
     doc = {
         "experiment": result.spec.name,
         "figure": result.spec.figure,
         "all_hold": result.all_hold,
-        "claims": [
-            {
-                "run": c.claim.run,
-                "metric": c.claim.metric,
-                "op": c.claim.op,
-                "value": c.claim.value,
-                "values": {k: json_ready(v) for k, v in c.values.items()},
-                "holds": c.holds,
-                "why": c.claim.why,
-                "text": c.text(),
-            }
-            for c in result.claims
-        ],
+        "claims": [_claim_doc(c) for c in result.claims],
+        "thesis": [_claim_doc(c, conditions.get(id(c.claim))) for c in result.thesis],
     }
     p.write_text(json.dumps(doc, indent=2) + "\n")
     written.append(p)
@@ -141,6 +135,86 @@ def write_experiment(out: Path, result: ExperimentResult, *, figures: bool = Tru
     p.write_text(_markdown(result, columns, run_files, out))
     written.append(p)
     return written
+
+
+def _claim_doc(c: ClaimResult, condition: ConditionResult | None = None) -> dict[str, Any]:
+    """One claim of ``claims.json``."""
+    doc: dict[str, Any] = {
+        "kind": c.claim.kind,
+        "run": c.claim.run,
+        "metric": c.claim.metric,
+        "op": c.claim.op,
+        **({"than": c.claim.than} if c.claim.than else {"value": c.claim.value}),
+        "values": {k: json_ready(v) for k, v in c.values.items()},
+        "holds": c.holds,
+        "outcome": c.verdict,
+        "why": c.claim.why,
+        "text": c.text(),
+    }
+    if c.claim.quote:
+        doc["quote"] = c.claim.quote
+    if c.claim.reason and not c.holds:
+        doc["reason"] = c.claim.reason
+    if condition is not None:
+        doc["condition"] = {
+            "setting": condition.setting,
+            "threshold": condition.threshold,
+            "crossing": condition.crossing,
+            "holds_at": dict(zip(map(str, condition.values), condition.holds_at, strict=True)),
+            "text": condition.text(),
+        }
+    return doc
+
+
+SETTING_UNITS = {"target_speed": "m/s", "disturbance": "m/s, rad/s", "sensor_noise": "m"}
+"""Units of the settings a sweep may vary, for the figure's axis."""
+
+
+def _write_sweep(out: Path, result: ExperimentResult, figures: bool) -> list[Path]:
+    """``sweep.csv`` (one row per swept value and run) and ``sweep.png`` (the metrics the
+    conditions compare, against the swept value)."""
+    sweep = result.sweep
+    assert sweep is not None
+    metrics = list(dict.fromkeys(c.claim.metric for c in result.conditions))
+    columns = list(dict.fromkeys([*metrics, "status", "min_clearance_minus_r", "switches"]))
+    p = out / "sweep.csv"
+    with p.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow([sweep.sweep.setting, "run", *columns])
+        for label, rows in sweep.metrics.items():
+            for value, m in zip(sweep.sweep.values, rows, strict=True):
+                w.writerow([f"{value:g}", label, *(m.get(c, "") for c in columns)])
+    files = [p]
+    if figures and metrics:
+        from navstack.viz.sweep import sweep_figure
+
+        panels = {m: {label: sweep.series(label, m) for label in sweep.metrics} for m in metrics}
+        thresholds = {c.claim.metric: c.crossing or c.threshold for c in result.conditions}
+        fig = sweep_figure(
+            sweep.sweep.setting,
+            sweep.sweep.values,
+            panels,
+            thresholds,
+            unit=SETTING_UNITS.get(sweep.sweep.setting, ""),
+        )
+        p = out / "sweep.png"
+        fig.savefig(p, dpi=120, bbox_inches="tight")
+        files.append(p)
+    return files
+
+
+def _sweep_safety(result: ExperimentResult) -> str:
+    """How the swept runs ended and their worst clearance, in one sentence."""
+    assert result.sweep is not None
+    rows = [m for ms in result.sweep.metrics.values() for m in ms]
+    statuses: dict[str, int] = {}
+    for m in rows:
+        statuses[str(m.get("status"))] = statuses.get(str(m.get("status")), 0) + 1
+    ends = ", ".join(f"{n} {k}" for k, n in sorted(statuses.items()))
+    margins = [m.get("min_clearance_minus_r", math.nan) for m in rows]
+    finite = [float(v) for v in margins if isinstance(v, int | float) and math.isfinite(v)]
+    worst = f"; worst min_clearance_minus_r {min(finite):+.4f} m" if finite else ""
+    return f"The {len(rows)} swept runs: {ends}{worst}."
 
 
 def _cell(metric: str, v: Any) -> str:
@@ -166,12 +240,35 @@ def _markdown(
     ]
     if spec.notes:
         lines += [spec.notes.strip(), ""]
-    lines += ["## Claims", ""]
+    held, total = sum(c.holds for c in result.claims), len(result.claims)
+    t_held = sum(c.holds for c in result.thesis)
+    lines += [f"{summary_line(held, total, t_held, len(result.thesis))}.", ""]
+    lines += ["## Guarantees", "", "What the package promises; a false one fails the run.", ""]
     for c in result.claims:
         why = f" ({c.claim.why})" if c.claim.why else ""
         lines.append(f"- {'✅' if c.holds else '❌'} {c.text()}{why}")
     if not result.claims:
         lines.append("- (none)")
+    if result.thesis:
+        lines += [
+            "",
+            "## Thesis results",
+            "",
+            "What the thesis states for this figure, checked on the same runs; a result not "
+            "reproduced is reported with the reason and does not fail the run.",
+            "",
+        ]
+        conditions = {id(c.claim): c for c in result.conditions}
+        for c in result.thesis:
+            mark = "✅" if c.holds else "➖"
+            lines.append(f"- {mark} \u201c{c.claim.quote}\u201d: {c.text()}")
+            if c.claim.why:
+                lines.append(f"  - checked as: {c.claim.why}")
+            if c.claim.reason and not c.holds:
+                lines.append(f"  - why not: {c.claim.reason}")
+            cond = conditions.get(id(c.claim))
+            if cond is not None:
+                lines.append(f"  - condition: {cond.text()} (`sweep.csv`, `sweep.png`)")
     lines += ["", "## Runs", "", "| run | " + " | ".join(columns) + " |"]
     lines.append("|---" * (len(columns) + 1) + "|")
     for label, run in result.runs.items():
@@ -181,9 +278,24 @@ def _markdown(
     for label, run in result.runs.items():
         s = ", ".join(f"{k} = {v}" for k, v in run.settings.items()) or "defaults"
         lines.append(f"- {label}: {s}")
+    if result.sweep is not None:
+        sw = result.sweep.sweep
+        lines += [
+            "",
+            "## Sweep",
+            "",
+            f"{', '.join(sw.runs)} re-run at {len(sw.values)} values of `{sw.setting}` "
+            f"from {sw.values[0]:g} to {sw.values[-1]:g}"
+            + (f": {sw.why.strip()}" if sw.why else "")
+            + ". Every value's metrics are in `sweep.csv`.",
+            "",
+            _sweep_safety(result),
+        ]
     lines += ["", "## Figures", ""]
     if (out / "runs.png").exists():
         lines += ["![all runs](runs.png)", ""]
+    if (out / "sweep.png").exists():
+        lines += ["![sweep](sweep.png)", ""]
     for label, files in run_files.items():
         for f in files:
             if f.suffix == ".png":
@@ -193,11 +305,27 @@ def _markdown(
 
 
 def claims_tally(results: list[ExperimentResult]) -> tuple[int, int]:
-    """(claims that hold, claims checked) over ``results``."""
+    """(guarantees that hold, guarantees checked) over ``results``."""
     return (
         sum(c.holds for r in results for c in r.claims),
         sum(len(r.claims) for r in results),
     )
+
+
+def thesis_tally(results: list[ExperimentResult]) -> tuple[int, int]:
+    """(thesis results that hold, thesis results checked) over ``results``."""
+    return (
+        sum(c.holds for r in results for c in r.thesis),
+        sum(len(r.thesis) for r in results),
+    )
+
+
+def summary_line(held: int, total: int, thesis_held: int, thesis_total: int) -> str:
+    """E.g. ``25/25 guarantees hold; thesis results: 3 hold, 1 not reproduced``."""
+    line = f"{held}/{total} guarantees hold"
+    if thesis_total:
+        line += f"; thesis results: {thesis_held} hold, {thesis_total - thesis_held} not reproduced"
+    return line
 
 
 def write_index(out: Path, results: list[ExperimentResult]) -> list[Path]:
@@ -210,38 +338,39 @@ def write_index(out: Path, results: list[ExperimentResult]) -> list[Path]:
         The two files.
     """
     out.mkdir(parents=True, exist_ok=True)
-    held, total = claims_tally(results)
+    summary = summary_line(*claims_tally(results), *thesis_tally(results))
     md = [
         "# Thesis experiments",
         "",
-        f"{held}/{total} claims hold in {len(results)} experiments.",
+        f"{summary} in {len(results)} experiments.",
         "",
-        "| experiment | figure | title | claims |",
-        "|---|---|---|---|",
+        "| experiment | figure | title | guarantees | thesis results |",
+        "|---|---|---|---|---|",
     ]
     rows_html = []
     for r in results:
         s = r.spec
         n_ok = sum(c.holds for c in r.claims)
         mark = "" if r.all_hold else " (FAILED)"
+        t_ok = sum(c.holds for c in r.thesis)
+        thesis = f"{t_ok} hold, {len(r.thesis) - t_ok} not reproduced" if r.thesis else "–"
         md.append(
             f"| [{s.name}]({s.name}/report.md) | {s.figure} | {s.title} | "
-            f"{n_ok}/{len(r.claims)}{mark} |"
+            f"{n_ok}/{len(r.claims)}{mark} | {thesis} |"
         )
         rows_html.append(
             f'<tr><td><a href="{html.escape(s.name)}/report.md">{html.escape(s.name)}</a></td>'
             f"<td>{html.escape(s.figure)}</td><td>{html.escape(s.title)}</td>"
-            f"<td>{n_ok}/{len(r.claims)}{html.escape(mark)}</td></tr>"
+            f"<td>{n_ok}/{len(r.claims)}{html.escape(mark)}</td><td>{html.escape(thesis)}</td></tr>"
         )
     p_md = out / "index.md"
     p_md.write_text("\n".join(md) + "\n")
     page = (
         '<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>Thesis experiments</title>'
         "</head><body>\n<h1>Thesis experiments</h1>\n"
-        f"<p>{held}/{total} claims hold in {len(results)} experiments.</p>\n"
-        "<table><tr><th>experiment</th><th>figure</th><th>title</th><th>claims</th></tr>\n"
-        + "\n".join(rows_html)
-        + "\n</table>\n</body></html>\n"
+        f"<p>{html.escape(summary)} in {len(results)} experiments.</p>\n"
+        "<table><tr><th>experiment</th><th>figure</th><th>title</th><th>guarantees</th>"
+        "<th>thesis results</th></tr>\n" + "\n".join(rows_html) + "\n</table>\n</body></html>\n"
     )
     p_html = out / "index.html"
     p_html.write_text(page)

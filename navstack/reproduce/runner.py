@@ -15,7 +15,8 @@ from typing import Any
 
 from navstack.errors import ConfigError
 from navstack.registry import Registry
-from navstack.reproduce.spec import Claim, ExperimentSpec, RunDef, Scalar
+from navstack.reproduce.derived import derived_metrics
+from navstack.reproduce.spec import THESIS, Claim, ExperimentSpec, RunDef, Scalar, SweepDef
 from navstack.world.mapfile import load_map
 
 
@@ -50,26 +51,105 @@ class ClaimResult:
     values: dict[str, Any]
     holds: bool
 
+    @property
+    def verdict(self) -> str:
+        """``holds``, or ``FAILS`` (a guarantee) / ``not reproduced`` (a thesis result)."""
+        if self.holds:
+            return "holds"
+        return "not reproduced" if self.claim.kind == THESIS else "FAILS"
+
     def text(self) -> str:
-        """One line, e.g. ``min_clearance_minus_r = +0.0517 >= 0 (run): holds``."""
+        """One line, e.g. ``min_clearance_minus_r = +0.0517 >= 0 (run): holds`` or
+        ``time_to_goal = +26.84 (saturation) < +19.15 (sensor_noise): not reproduced``."""
         c = self.claim
+        if c.than is not None:
+            left = f"{_fmt(self.values.get(c.run, math.nan))} ({c.run})"
+            right = f"{_fmt(self.values.get(c.than, math.nan))} ({c.than})"
+            return f"{c.metric} = {left} {c.op} {right}: {self.verdict}"
         parts = [f"{_fmt(v)} ({label})" for label, v in self.values.items()]
-        verdict = "holds" if self.holds else "FAILS"
         bound = c.value if isinstance(c.value, str) else f"{c.value:g}"
-        return f"{c.metric} = {', '.join(parts)} {c.op} {bound}: {verdict}"
+        return f"{c.metric} = {', '.join(parts)} {c.op} {bound}: {self.verdict}"
+
+
+@dataclass(frozen=True, kw_only=True)
+class SweepResult:
+    """The sweep's runs: the metrics of every swept run at every value.
+
+    Attributes
+    ----------
+    sweep : SweepDef
+        What was swept.
+    metrics : dict
+        Run label -> one metrics dict per swept value (in ``sweep.values`` order).
+    """
+
+    sweep: SweepDef
+    metrics: dict[str, list[dict[str, Any]]]
+
+    def series(self, label: str, metric: str) -> list[float]:
+        """``metric`` of run ``label`` at every swept value (NaN where missing)."""
+        out: list[float] = []
+        for m in self.metrics[label]:
+            v = m.get(metric, math.nan)
+            out.append(float(v) if isinstance(v, int | float) else math.nan)
+        return out
+
+
+@dataclass(frozen=True, kw_only=True)
+class ConditionResult:
+    """Where in the sweep a thesis result holds.
+
+    Attributes
+    ----------
+    claim : Claim
+        The thesis result.
+    setting : str
+        The swept setting.
+    values : tuple of float
+        The swept values.
+    holds_at : tuple of bool
+        Whether it holds at each swept value.
+    threshold : float or None
+        The smallest swept value from which it holds at every larger swept value (None when
+        it does not hold at the largest).
+    crossing : float or None
+        For a comparison of two runs, the value at which the difference of their metrics
+        crosses zero, interpolated linearly between the swept values either side of
+        ``threshold`` (None without a comparison or a threshold).
+    """
+
+    claim: Claim
+    setting: str
+    values: tuple[float, ...]
+    holds_at: tuple[bool, ...]
+    threshold: float | None
+    crossing: float | None
+
+    def text(self) -> str:
+        """One line, e.g. ``holds for target_speed >= 0.32 (crossing 0.318; swept 0-0.8)``."""
+        span = f"swept {self.values[0]:g}-{self.values[-1]:g} in {len(self.values)} values"
+        if self.threshold is None:
+            return f"does not hold at any {self.setting} swept ({span})"
+        if self.threshold == self.values[0]:
+            return f"holds at every {self.setting} swept ({span})"
+        cross = f"crossing at {self.crossing:.3g}; " if self.crossing is not None else ""
+        return f"holds for {self.setting} >= {self.threshold:g} ({cross}{span})"
 
 
 @dataclass(frozen=True, kw_only=True)
 class ExperimentResult:
-    """Every run of an experiment and its claims."""
+    """Every run of an experiment, its guarantees, thesis results and their conditions."""
 
     spec: ExperimentSpec
     runs: dict[str, RunOutcome]
     claims: tuple[ClaimResult, ...]
+    thesis: tuple[ClaimResult, ...] = ()
+    sweep: SweepResult | None = None
+    conditions: tuple[ConditionResult, ...] = ()
 
     @property
     def all_hold(self) -> bool:
-        """Whether every claim holds."""
+        """Whether every guarantee holds (thesis results never fail a run)."""
         return all(c.holds for c in self.claims)
 
 
@@ -132,6 +212,7 @@ def run_unicycle_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
         sensor_noise=_num(s, "sensor_noise", 0.0),
         feedforward=_str(s, "feedforward", "goal"),  # type: ignore[arg-type]
         guard=bool(s.get("guard", True)),
+        target_speed=_num(s, "target_speed", 0.0),
         sim=SimConfig(dt=_num(s, "dt", 0.01), duration=_num(s, "duration", 120.0)),
     )
     planner = _str(s, "planner", "none")
@@ -150,7 +231,12 @@ def run_unicycle_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
         extend_duration=duration is None,
         replan=ReplanConfig(enabled=False),  # the thesis plans once
     )
-    return RunOutcome(label=run.label, metrics=mission.metrics(), result=mission, settings=s)
+    return RunOutcome(label=run.label, metrics=_metrics(mission), result=mission, settings=s)
+
+
+def _metrics(mission: Any) -> dict[str, Any]:
+    """A mission's metrics and the derived metrics of its run."""
+    return {**mission.metrics(), **derived_metrics(mission.sim)}
 
 
 @EXPERIMENT_KINDS.register("teleop")
@@ -172,7 +258,7 @@ def run_teleop_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
         teleop_run_spec(law=_str(s, "law", "saturation"), seed=_int(s, "seed", 0)),
         duration=float(duration) if isinstance(duration, int | float) else None,
     )
-    metrics = {"status": res.status.value, **res.metrics().to_dict()}
+    metrics = {"status": res.status.value, **res.metrics().to_dict(), **derived_metrics(res)}
     return RunOutcome(label=run.label, metrics=metrics, result=res, settings=s)
 
 
@@ -213,7 +299,7 @@ def run_quad_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
         sequencer=SequencerConfig(follow=_str(s, "follow", "waypoints")),  # type: ignore[arg-type]
         replan=ReplanConfig(enabled=False),  # the thesis plans once
     )
-    return RunOutcome(label=run.label, metrics=mission.metrics(), result=mission, settings=s)
+    return RunOutcome(label=run.label, metrics=_metrics(mission), result=mission, settings=s)
 
 
 _OPS: dict[str, Callable[[Any, Any], bool]] = {
@@ -226,26 +312,90 @@ _OPS: dict[str, Callable[[Any, Any], bool]] = {
 }
 
 
+def _compare(op: str, v: Any, bound: Any) -> bool:
+    """``v op bound``; names compare as text, numbers never hold with a NaN or a missing one."""
+    if isinstance(bound, str):
+        return bool(_OPS[op](str(v), bound))
+    ok = all(isinstance(x, int | float) and not isinstance(x, bool) for x in (v, bound))
+    return ok and not (math.isnan(v) or math.isnan(bound)) and bool(_OPS[op](v, bound))
+
+
 def check_claim(claim: Claim, runs: dict[str, RunOutcome]) -> ClaimResult:
     """Evaluate ``claim`` on the runs' metrics (a missing metric or NaN never holds)."""
+    if claim.than is not None:
+        v = runs[claim.run].metrics.get(claim.metric, math.nan)
+        w = runs[claim.than].metrics.get(claim.metric, math.nan)
+        values = {claim.run: v, claim.than: w}
+        return ClaimResult(claim=claim, values=values, holds=_compare(claim.op, v, w))
     labels = list(runs) if claim.run == "all" else [claim.run]
-    values: dict[str, Any] = {}
+    values = {}
     holds = True
     for label in labels:
         v = runs[label].metrics.get(claim.metric, math.nan)
         values[label] = v
-        if isinstance(claim.value, str):
-            ok = _OPS[claim.op](str(v), claim.value)
-        else:
-            ok = isinstance(v, int | float) and not math.isnan(v) and _OPS[claim.op](v, claim.value)
-        holds = holds and bool(ok)
+        holds = holds and _compare(claim.op, v, claim.value)
     return ClaimResult(claim=claim, values=values, holds=holds)
+
+
+def run_sweep(
+    spec: ExperimentSpec, *, on_value: Callable[[float], None] | None = None
+) -> SweepResult | None:
+    """Re-run the sweep's runs at every swept value (``None`` when the spec has no sweep)."""
+    if spec.sweep is None:
+        return None
+    sweep = spec.sweep
+    kind = EXPERIMENT_KINDS.get(spec.kind)
+    by_label = {r.label: r for r in spec.runs}
+    metrics: dict[str, list[dict[str, Any]]] = {label: [] for label in sweep.runs}
+    for value in sweep.values:
+        for label in sweep.runs:
+            run = by_label[label]
+            settings = {**run.settings, sweep.setting: value}
+            metrics[label].append(kind(spec, RunDef(label=label, settings=settings)).metrics)
+        if on_value is not None:
+            on_value(value)
+    return SweepResult(sweep=sweep, metrics=metrics)
+
+
+def check_condition(claim: Claim, sweep: SweepResult) -> ConditionResult:
+    """Where in ``sweep`` the thesis result ``claim`` holds (see :class:`ConditionResult`)."""
+    values = sweep.sweep.values
+    holds: list[bool] = []
+    for i in range(len(values)):
+        runs = {
+            label: RunOutcome(label=label, metrics=m[i], result=None, settings={})
+            for label, m in sweep.metrics.items()
+        }
+        holds.append(check_claim(claim, runs).holds)
+    threshold: float | None = None
+    first = len(values)
+    while first > 0 and holds[first - 1]:
+        first -= 1
+    if first < len(values):
+        threshold = values[first]
+    crossing: float | None = None
+    if claim.than is not None and threshold is not None and first > 0:
+        a = sweep.series(claim.run, claim.metric)
+        b = sweep.series(claim.than, claim.metric)
+        d0, d1 = a[first - 1] - b[first - 1], a[first] - b[first]
+        if all(map(math.isfinite, (d0, d1))) and d0 != d1 and d0 * d1 <= 0:
+            x0, x1 = values[first - 1], values[first]
+            crossing = x0 + (x1 - x0) * d0 / (d0 - d1)
+    return ConditionResult(
+        claim=claim,
+        setting=sweep.sweep.setting,
+        values=values,
+        holds_at=tuple(holds),
+        threshold=threshold,
+        crossing=crossing,
+    )
 
 
 def run_experiment(
     spec: ExperimentSpec, *, on_run: Callable[[RunOutcome], None] | None = None
 ) -> ExperimentResult:
-    """Run every run of ``spec`` (in order) and check its claims.
+    """Run every run of ``spec`` (in order), check its guarantees and thesis results, and run
+    its sweep (if any) for the thesis results marked ``condition``.
 
     Parameters
     ----------
@@ -262,4 +412,11 @@ def run_experiment(
         if on_run is not None:
             on_run(outcome)
     claims = tuple(check_claim(c, runs) for c in spec.claims)
-    return ExperimentResult(spec=spec, runs=runs, claims=claims)
+    thesis = tuple(check_claim(c, runs) for c in spec.thesis)
+    sweep = run_sweep(spec)
+    conditions: tuple[ConditionResult, ...] = ()
+    if sweep is not None:
+        conditions = tuple(check_condition(c, sweep) for c in spec.thesis if c.condition)
+    return ExperimentResult(
+        spec=spec, runs=runs, claims=claims, thesis=thesis, sweep=sweep, conditions=conditions
+    )

@@ -11,9 +11,29 @@ Format (paths relative to the spec file)::
     runs:                             # at least one; each a label plus its own settings
       - {label: rrt + shared control}
       - {label: controller alone, planner: none}
-    claims:                           # what the figure shows, checked as numbers
+    claims:                           # the package's guarantees: a false one fails the run
       - {run: rrt + shared control, metric: status, op: "==", value: reached_goal}
       - {run: all, metric: min_clearance_minus_r, op: ">=", value: 0.0}
+    thesis:                           # the thesis's stated results: reported, never fail it
+      - {quote: "the saturation law reaches the goal faster", run: saturation,
+         metric: time_to_goal, op: "<", than: sensor_noise,
+         reason: why it is not reproduced (shown when it is not), condition: true}
+    sweep:                            # where a not-reproduced thesis result does hold
+      {setting: target_speed, from: 0.0, to: 0.8, step: 0.02, runs: [saturation, sensor_noise]}
+
+Claims of three kinds, kept apart in the report and the summary line:
+
+- **guarantees** (``claims``): what the package promises; one that is false fails the run
+  (exit code 8).
+- **thesis results** (``thesis``): a comparison or observation the thesis states for the
+  figure, with its ``quote``; the outcome is "holds" or "not reproduced" with the ``reason``.
+  A not-reproduced thesis result does not fail the run.
+- **conditions**: a thesis result with ``condition: true`` is also evaluated at every value
+  of the spec's ``sweep`` (one setting varied over a range, the listed runs re-run at each
+  value); the report says from which value on it holds.
+
+A claim compares a run's metric with a number or name (``value``) or with the same metric of
+another run (``than``).
 
 Every problem is a :class:`~navstack.errors.ConfigError` with one line naming the file, the
 field and what was expected (with a "did you mean" for unknown keys).
@@ -45,6 +65,7 @@ KIND_SETTINGS: dict[str, tuple[str, ...]] = {
         "dt",
         "acceptance_radius",
         "follow",
+        "target_speed",
     ),
     "teleop": ("law", "seed", "script", "duration"),
     "quad": ("scenario", "plant", "seed", "duration", "preset", "planner", "follow", "slide"),
@@ -52,8 +73,27 @@ KIND_SETTINGS: dict[str, tuple[str, ...]] = {
 """Settings each experiment kind accepts (in ``defaults`` and in every run)."""
 
 OPS = (">=", "<=", ">", "<", "==", "!=")
-_TOP = ("name", "figure", "title", "kind", "map", "defaults", "runs", "claims", "notes")
-_CLAIM = ("run", "metric", "op", "value", "why")
+_TOP = (
+    "name",
+    "figure",
+    "title",
+    "kind",
+    "map",
+    "defaults",
+    "runs",
+    "claims",
+    "thesis",
+    "sweep",
+    "notes",
+)
+_CLAIM = ("run", "metric", "op", "value", "than", "why")
+_THESIS = (*_CLAIM, "quote", "reason", "condition")
+_SWEEP = ("setting", "from", "to", "step", "runs", "why")
+MAX_SWEEP_VALUES = 201
+"""Most values one sweep may take (each re-runs every listed run)."""
+
+GUARANTEE = "guarantee"
+THESIS = "thesis"
 
 Scalar = float | int | str | bool | None
 
@@ -68,7 +108,7 @@ class RunDef:
 
 @dataclass(frozen=True, kw_only=True)
 class Claim:
-    """A statement of the thesis turned into a check on one metric.
+    """A statement turned into a check on one metric: a guarantee or a thesis result.
 
     Attributes
     ----------
@@ -79,15 +119,53 @@ class Claim:
     op : str
         One of ``>=, <=, >, <, ==, !=``.
     value : float or str
-        The bound (a number) or the expected value (a status name).
+        The bound (a number) or the expected value (a status name); unused with ``than``.
     why : str
-        What the thesis says, in words.
+        What is claimed, in words.
+    kind : {"guarantee", "thesis"}
+        A guarantee of the package (false fails the run) or a result the thesis states
+        (reported as holds / not reproduced, never failing the run).
+    than : str or None
+        Compare with the same metric of this run instead of ``value``.
+    quote : str
+        The thesis's words (thesis results).
+    reason : str
+        Why the package does not reproduce it, shown when it does not hold (thesis results).
+    condition : bool
+        Whether the spec's sweep evaluates it at every swept value (thesis results).
     """
 
     run: str
     metric: str
     op: str
-    value: float | str
+    value: float | str = 0.0
+    why: str = ""
+    kind: str = GUARANTEE
+    than: str | None = None
+    quote: str = ""
+    reason: str = ""
+    condition: bool = False
+
+
+@dataclass(frozen=True, kw_only=True)
+class SweepDef:
+    """One setting varied over a range, the listed runs re-run at every value.
+
+    Attributes
+    ----------
+    setting : str
+        A setting of the experiment's kind (e.g. ``target_speed``).
+    values : tuple of float
+        The values, ascending.
+    runs : tuple of str
+        Labels of the runs re-run at each value (their other settings unchanged).
+    why : str
+        What the sweep looks for.
+    """
+
+    setting: str
+    values: tuple[float, ...]
+    runs: tuple[str, ...]
     why: str = ""
 
 
@@ -106,7 +184,11 @@ class ExperimentSpec:
     runs : tuple of RunDef
         The runs, in order.
     claims : tuple of Claim
-        What is checked.
+        The package's guarantees.
+    thesis : tuple of Claim
+        The thesis's stated results (``kind == "thesis"``).
+    sweep : SweepDef or None
+        The sweep that evaluates the thesis results marked ``condition``.
     notes : str
         Free text for the report.
     source : Path
@@ -122,6 +204,8 @@ class ExperimentSpec:
     claims: tuple[Claim, ...]
     notes: str
     source: Path
+    thesis: tuple[Claim, ...] = ()
+    sweep: SweepDef | None = None
 
 
 def _short(text: str, limit: int = 60) -> str:
@@ -219,37 +303,19 @@ def parse_experiment(data: object, source: Path) -> ExperimentSpec:
         own = _settings(run, kind, source, where, skip=("label",))
         runs.append(RunDef(label=label, settings={**defaults, **own}))
     labels = [r.label for r in runs]
-    claims: list[Claim] = []
-    claims_data = top.get("claims", []) or []
-    if not isinstance(claims_data, list):
-        raise _fail(source, "claims", "expected a list of claims")
-    for i, item in enumerate(claims_data):
-        where = f"claims[{i}]"
-        c = _mapping(item, source, where)
-        _keys(c, _CLAIM, source, where)
-        for key in ("run", "metric", "op", "value"):
-            if key not in c:
-                raise _fail(source, where, f"missing key {key!r}")
-        if c["run"] != "all" and c["run"] not in labels:
-            raise _fail(
-                source, f"{where}.run", f"no run labelled {c['run']!r}; runs: {', '.join(labels)}"
-            )
-        if c["op"] not in OPS:
-            raise _fail(source, f"{where}.op", f"expected one of {' '.join(OPS)}, got {c['op']!r}")
-        value = c["value"]
-        if not (isinstance(value, str) or _finite_number(value)):
-            raise _fail(source, f"{where}.value", f"expected a number or a name, got {value!r}")
-        if isinstance(value, str) and c["op"] not in ("==", "!="):
-            raise _fail(source, f"{where}.op", "a name can only be compared with == or !=")
-        claims.append(
-            Claim(
-                run=str(c["run"]),
-                metric=str(c["metric"]),
-                op=str(c["op"]),
-                value=value if isinstance(value, str) else float(value),
-                why=str(c.get("why", "")),
-            )
-        )
+    claims = _claims(top.get("claims", []), GUARANTEE, labels, source, "claims")
+    thesis = _claims(top.get("thesis", []), THESIS, labels, source, "thesis")
+    sweep = None
+    if top.get("sweep") is not None:
+        sweep = _sweep(top["sweep"], kind, labels, source)
+        for i, c in enumerate(thesis):
+            used = [c.run] + ([c.than] if c.than else [])
+            if c.condition and not set(used) <= set(sweep.runs):
+                raise _fail(
+                    source, f"thesis[{i}].condition", f"the sweep does not re-run {', '.join(used)}"
+                )
+    elif any(c.condition for c in thesis):
+        raise _fail(source, "thesis", "a result with condition: true needs a 'sweep'")
     return ExperimentSpec(
         name=str(top.get("name", source.stem)),
         figure=str(top.get("figure", "")),
@@ -257,10 +323,105 @@ def parse_experiment(data: object, source: Path) -> ExperimentSpec:
         kind=kind,
         map=map_path,
         runs=tuple(runs),
-        claims=tuple(claims),
+        claims=claims,
         notes=str(top.get("notes", "")),
         source=source,
+        thesis=thesis,
+        sweep=sweep,
     )
+
+
+def _claims(
+    data: object, kind: str, labels: list[str], source: Path, field: str
+) -> tuple[Claim, ...]:
+    """The claims of list ``field`` (guarantees or thesis results)."""
+    items = data or []
+    if not isinstance(items, list):
+        raise _fail(source, field, "expected a list of claims")
+    allowed = _THESIS if kind == THESIS else _CLAIM
+    out: list[Claim] = []
+    for i, item in enumerate(items):
+        where = f"{field}[{i}]"
+        c = _mapping(item, source, where)
+        _keys(c, allowed, source, where)
+        need = ("run", "metric", "op") + (() if "than" in c else ("value",))
+        need += ("quote",) if kind == THESIS else ()
+        for key in need:
+            if key not in c:
+                raise _fail(source, where, f"missing key {key!r}")
+        for key in ("run", "than"):
+            if key in c and c[key] != "all" and c[key] not in labels:
+                raise _fail(
+                    source,
+                    f"{where}.{key}",
+                    f"no run labelled {c[key]!r}; runs: {', '.join(labels)}",
+                )
+        if c.get("than") == "all" or ("than" in c and c["run"] == "all"):
+            raise _fail(source, f"{where}.than", "compares one run with another, not 'all'")
+        if "than" in c and "value" in c:
+            raise _fail(source, where, "give 'value' or 'than', not both")
+        if c["op"] not in OPS:
+            raise _fail(source, f"{where}.op", f"expected one of {' '.join(OPS)}, got {c['op']!r}")
+        value = c.get("value", 0.0)
+        if not (isinstance(value, str) or _finite_number(value)):
+            raise _fail(source, f"{where}.value", f"expected a number or a name, got {value!r}")
+        if isinstance(value, str) and c["op"] not in ("==", "!="):
+            raise _fail(source, f"{where}.op", "a name can only be compared with == or !=")
+        condition = c.get("condition", False)
+        if not isinstance(condition, bool):
+            raise _fail(source, f"{where}.condition", f"expected true or false, got {condition!r}")
+        out.append(
+            Claim(
+                run=str(c["run"]),
+                metric=str(c["metric"]),
+                op=str(c["op"]),
+                value=value if isinstance(value, str) else float(value),
+                why=" ".join(str(c.get("why", "")).split()),
+                kind=kind,
+                than=str(c["than"]) if "than" in c else None,
+                quote=" ".join(str(c.get("quote", "")).split()),
+                reason=" ".join(str(c.get("reason", "")).split()),
+                condition=condition,
+            )
+        )
+    return tuple(out)
+
+
+def _sweep(data: object, kind: str, labels: list[str], source: Path) -> SweepDef:
+    """The spec's ``sweep``: ``setting`` from ``from`` to ``to`` (inclusive) by ``step``."""
+    d = _mapping(data, source, "sweep")
+    _keys(d, _SWEEP, source, "sweep")
+    for key in ("setting", "from", "to", "step", "runs"):
+        if key not in d:
+            raise _fail(source, "sweep", f"missing key {key!r}")
+    setting = d["setting"]
+    if setting not in KIND_SETTINGS[kind]:
+        raise _fail(
+            source,
+            "sweep.setting",
+            f"{kind} runs have no setting {_short(repr(setting))}; "
+            f"known: {', '.join(KIND_SETTINGS[kind])}",
+        )
+    for key in ("from", "to", "step"):
+        if not _finite_number(d[key]):
+            raise _fail(source, f"sweep.{key}", f"expected a number, got {_short(repr(d[key]))}")
+    lo, hi, step = float(d["from"]), float(d["to"]), float(d["step"])
+    if step <= 0 or hi < lo:
+        raise _fail(
+            source, "sweep", f"expected from <= to and step > 0, got {lo:g}, {hi:g}, {step:g}"
+        )
+    n = math.floor((hi - lo) / step + 1e-9) + 1
+    if n > MAX_SWEEP_VALUES:
+        raise _fail(source, "sweep", f"{n} values; at most {MAX_SWEEP_VALUES}")
+    runs = d["runs"]
+    if not isinstance(runs, list) or not runs or not all(isinstance(r, str) for r in runs):
+        raise _fail(source, "sweep.runs", "expected a list of run labels")
+    for r in runs:
+        if r not in labels:
+            raise _fail(source, "sweep.runs", f"no run labelled {r!r}; runs: {', '.join(labels)}")
+    values = tuple(round(lo + i * step, 12) for i in range(n))
+    why = " ".join(str(d.get("why", "")).split())
+    return SweepDef(setting=setting, values=values, runs=tuple(runs), why=why)
 
 
 def load_experiment(path: Path) -> ExperimentSpec:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -11,8 +12,8 @@ from navstack.cli import main
 from navstack.errors import ConfigError
 from navstack.reproduce import check_claim, load_experiment, parse_experiment, run_experiment
 from navstack.reproduce.command import EXPERIMENT_DIR, spec_names
-from navstack.reproduce.runner import RunOutcome
-from navstack.reproduce.spec import Claim
+from navstack.reproduce.runner import RunOutcome, SweepResult, check_condition
+from navstack.reproduce.spec import Claim, SweepDef
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -62,6 +63,49 @@ def _spec(**overrides: object) -> dict[str, object]:
             {"claims": [{"run": "a", "metric": "status", "op": ">=", "value": "x"}]},
             "a name can only be compared with == or !=",
         ),
+        (
+            {"thesis": [{"run": "a", "metric": "m", "op": ">=", "value": 1}]},
+            r"thesis\[0\]: missing key 'quote'",
+        ),
+        (
+            {"thesis": [{"run": "a", "metric": "m", "op": "<", "than": "b", "quote": "q"}]},
+            r"thesis\[0\].than: no run labelled 'b'",
+        ),
+        (
+            {
+                "thesis": [
+                    {"run": "a", "metric": "m", "op": "<", "than": "a", "value": 1, "quote": "q"}
+                ]
+            },
+            "give 'value' or 'than', not both",
+        ),
+        (
+            {
+                "thesis": [
+                    {
+                        "run": "a",
+                        "metric": "m",
+                        "op": "<",
+                        "value": 1,
+                        "quote": "q",
+                        "condition": True,
+                    }
+                ]
+            },
+            "a result with condition: true needs a 'sweep'",
+        ),
+        (
+            {"sweep": {"setting": "speed", "from": 0, "to": 1, "step": 0.5, "runs": ["a"]}},
+            "sweep.setting: unicycle runs have no setting 'speed'",
+        ),
+        (
+            {"sweep": {"setting": "target_speed", "from": 1, "to": 0, "step": 0.5, "runs": ["a"]}},
+            "expected from <= to and step > 0",
+        ),
+        (
+            {"sweep": {"setting": "target_speed", "from": 0, "to": 1, "step": 0.5, "runs": ["z"]}},
+            "sweep.runs: no run labelled 'z'",
+        ),
     ],
 )
 def test_bad_specs_give_one_line_errors(overrides: dict[str, object], message: str) -> None:
@@ -84,6 +128,42 @@ def test_claims_hold_or_fail_on_the_numbers() -> None:
     assert not check_claim(Claim(run="a", metric="nope", op="<", value=1.0), runs).holds
 
 
+def _outcome(label: str, **metrics: object) -> RunOutcome:
+    return RunOutcome(label=label, metrics=dict(metrics), result=None, settings={})
+
+
+def test_thesis_results_compare_runs_and_never_fail_the_run() -> None:
+    runs = {"fast": _outcome("fast", t=10.0), "slow": _outcome("slow", t=20.0)}
+    faster = Claim(run="fast", metric="t", op="<", than="slow", kind="thesis", quote="q")
+    assert check_claim(faster, runs).holds
+    wrong = check_claim(replace(faster, run="slow", than="fast"), runs)
+    assert not wrong.holds and wrong.verdict == "not reproduced"
+    assert wrong.text() == "t = +20 (slow) < +10 (fast): not reproduced"
+    guarantee = check_claim(Claim(run="fast", metric="t", op=">", value=15.0), runs)
+    assert guarantee.verdict == "FAILS"
+    # a missing metric on either side never holds
+    assert not check_claim(replace(faster, metric="nope"), runs).holds
+
+
+def test_a_condition_is_where_the_comparison_holds_from_with_its_crossing() -> None:
+    sweep = SweepDef(setting="s", values=(0.0, 0.1, 0.2, 0.3), runs=("a", "b"))
+    a = [{"t": v} for v in (30.0, 25.0, 15.0, 10.0)]
+    b = [{"t": 20.0} for _ in range(4)]
+    result = SweepResult(sweep=sweep, metrics={"a": a, "b": b})
+    claim = Claim(run="a", metric="t", op="<", than="b", kind="thesis", quote="q", condition=True)
+    cond = check_condition(claim, result)
+    assert cond.holds_at == (False, False, True, True) and cond.threshold == 0.2
+    assert cond.crossing == pytest.approx(0.15)  # 25 -> 15 crosses 20 half way
+    assert "holds for s >= 0.2 (crossing at 0.15" in cond.text()
+    never = check_condition(claim, replace(result, metrics={"a": a[:2] * 2, "b": b}))
+    assert never.threshold is None and "does not hold at any s" in never.text()
+    # holding only in the middle of the range is no condition "from a value on"
+    mid = replace(
+        result, metrics={"a": [{"t": 30.0}, {"t": 10.0}, {"t": 30.0}, {"t": 30.0}], "b": b}
+    )
+    assert check_condition(claim, mid).threshold is None
+
+
 def test_fig3_1_runs_and_writes_its_report(tmp_path: Path) -> None:
     spec = load_experiment(EXPERIMENT_DIR / "fig3_1.yaml")
     result = run_experiment(spec)
@@ -98,6 +178,18 @@ def test_fig3_1_runs_and_writes_its_report(tmp_path: Path) -> None:
     assert doc["all_hold"] and all(c["holds"] for c in doc["claims"])
     report = (tmp_path / "fig3_1" / "report.md").read_text()
     assert "min_clearance_minus_r = +0.0" in report and "holds" in report  # a few cm clear
+    # the thesis's "saturation is faster" is not reproduced at nu_d = 0, without failing
+    faster = next(c for c in result.thesis if c.claim.metric == "time_to_goal")
+    assert not faster.holds and faster.values["saturation"] > faster.values["sensor_noise"]
+    assert "not reproduced" in report and "why not: with a static goal" in report
+    cond = next(c for c in result.conditions if c.claim.metric == "time_to_goal")
+    assert cond.threshold is not None and 0.2 < cond.threshold < 0.5
+    assert cond.crossing is not None and cond.threshold - 0.02 <= cond.crossing <= cond.threshold
+    assert "guarantees hold; thesis results:" in report
+    thesis = next(t for t in doc["thesis"] if t["metric"] == "time_to_goal")
+    assert thesis["outcome"] == "not reproduced" and thesis["condition"]["threshold"] > 0
+    rows = (tmp_path / "fig3_1" / "sweep.csv").read_text().splitlines()
+    assert spec.sweep is not None and len(rows) == 1 + 2 * len(spec.sweep.values)
 
 
 def test_cli_exit_codes_for_a_failed_claim_and_an_unknown_name(
@@ -115,10 +207,10 @@ def test_cli_exit_codes_for_a_failed_claim_and_an_unknown_name(
     assert main(["experiment", str(path), "--out", str(out), "--no-figures"]) == 8
     text = capsys.readouterr()
     assert "FAIL switches" in text.out and "claims failed in: wrong" in text.err
-    assert "0/1 claims hold in 1 experiment(s)" in text.out
+    assert "0/1 guarantees hold in 1 experiment(s)" in text.out
     assert (out / "wrong" / "report.md").read_text().count("❌") == 1
     index = (out / "index.md").read_text()
-    assert "0/1 claims hold in 1 experiments." in index
+    assert "0/1 guarantees hold in 1 experiments." in index
     assert "| [wrong](wrong/report.md) |" in index and "0/1 (FAILED)" in index
     assert '<a href="wrong/report.md">wrong</a>' in (out / "index.html").read_text()
     assert main(["experiment", "fig3_6"]) == 2

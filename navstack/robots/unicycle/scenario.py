@@ -33,6 +33,7 @@ from navstack.robots.unicycle.loop import simulate
 from navstack.robots.unicycle.model import Disturbance, Unicycle, UnicycleConfig, UnicycleState
 from navstack.robots.unicycle.result import SimResult
 from navstack.robots.unicycle.shared import FeedForward, SharedController, SharedControllerConfig
+from navstack.robots.unicycle.target_speed import TargetSpeedLaw
 from navstack.sensors.range_sensor import RangeSensor, RangeSensorConfig
 from navstack.sim.faults import STATED_NOISE_FRACTION, THESIS_ALPHA, FaultConfig, fault_rng
 from navstack.sim.loop import GoalSource, SimConfig
@@ -86,6 +87,10 @@ class RunSpec:
     faults : FaultConfig
         Injected faults (:mod:`navstack.sim.faults`); none by default. The controller is
         still built from the fields above: a fault changes what it gets, not what it assumes.
+    target_speed : float
+        Constant forward speed added to the virtual target's ν_d of (2.13), m/s
+        (:mod:`navstack.robots.unicycle.target_speed`); 0, the default, is the static goal's
+        ν_d = 0 and builds the law unwrapped. The shared controller only.
     """
 
     law: str = "saturation"
@@ -101,8 +106,13 @@ class RunSpec:
     layer: str = "shared"
     closing_horizon: float = 2.0
     faults: FaultConfig = field(default_factory=FaultConfig)
+    target_speed: float = 0.0
 
     def __post_init__(self) -> None:
+        if not math.isfinite(self.target_speed):
+            raise ConfigError(
+                f"target_speed must be a finite number of m/s, got {self.target_speed}"
+            )
         if not (math.isfinite(self.disturbance_bound) and self.disturbance_bound >= 0):
             raise ConfigError(f"disturbance bound must be >= 0, got {self.disturbance_bound}")
         if self.law not in LAWS:
@@ -153,7 +163,10 @@ def build_shared_controller(spec: MapSpec, run: RunSpec) -> SharedController:
         guard=guard,
         closing_horizon=run.closing_horizon,
     )
-    return SharedController(make_law(run.law), cfg)
+    law = make_law(run.law)
+    if run.target_speed != 0.0:
+        law = TargetSpeedLaw(law, run.target_speed)
+    return SharedController(law, cfg)
 
 
 @LAYERS.register("apf")

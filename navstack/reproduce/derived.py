@@ -1,0 +1,165 @@
+"""Metrics the thesis's figure texts talk about, computed from a run's recorded ticks.
+
+The thesis's statements about a figure ("the angular velocity rapidly switches between
+positive and negative", "almost always providing velocities at the cutoff value", "V ...
+between switches", "closely track") become numbers here, so an experiment spec can state
+them as claims. Pure functions of the result arrays; nothing here runs or writes anything.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+OMEGA_VISIBLE = 0.1
+"""Smallest |ω| counted in a sign reversal, rad/s: a switch visible on the thesis's ω plots
+(their axes span about ±1.6 rad/s)."""
+
+CUTOFF_TOLERANCE = 1e-3
+"""A forward command within this of the cut-off counts as at the cut-off, m/s."""
+
+LYAPUNOV_TOLERANCE = 1e-9
+"""A tick-to-tick rise of V up to this counts as not rising (round-off), m²."""
+
+SETTLED_ERROR = 0.25
+"""Tracking error below which a moving-target run has left its transient, m."""
+
+
+def omega_reversals_per_s(t: NDArray[np.float64], omega: NDArray[np.float64], dt: float) -> float:
+    """Sign reversals of ω per second, counting only values with ``|ω| >= OMEGA_VISIBLE``.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Tick times, s.
+    omega : ndarray, shape (n,)
+        Angular velocity command, rad/s.
+    dt : float
+        Tick period, s.
+
+    Returns
+    -------
+    float
+        Reversals per second of the run (0 for an empty run).
+    """
+    if t.size == 0:
+        return 0.0
+    signs = np.sign(omega[np.abs(omega) >= OMEGA_VISIBLE])
+    reversals = int(np.count_nonzero(np.diff(signs))) if signs.size > 1 else 0
+    return reversals / (float(t[-1]) + dt)
+
+
+def fraction_at(values: NDArray[np.float64], level: float) -> float:
+    """Fraction of ticks with ``values >= level - CUTOFF_TOLERANCE`` (NaN for no ticks)."""
+    if values.size == 0:
+        return math.nan
+    return float(np.mean(values >= level - CUTOFF_TOLERANCE))
+
+
+def lyapunov_rises(
+    lyapunov: NDArray[np.float64], zeta: NDArray[Any], goal_index: NDArray[Any], mode: int
+) -> tuple[float, int]:
+    """Largest tick-to-tick rise of V between switches in mode ``mode``, and how many rise.
+
+    Only consecutive ticks with the same ζ (= ``mode``) and the same goal (waypoint index)
+    count: a switch or a new waypoint may raise V by design.
+
+    Parameters
+    ----------
+    lyapunov : ndarray, shape (n,)
+        V per tick, m².
+    zeta : ndarray, shape (n,)
+        Switch signal per tick.
+    goal_index : ndarray, shape (n,)
+        Waypoint index per tick (-1 without a sequencer).
+    mode : int
+        0 (tracking) or 1 (avoidance).
+
+    Returns
+    -------
+    (float, int)
+        The largest rise (m², 0 when V never rises by more than ``LYAPUNOV_TOLERANCE``) and
+        the number of ticks whose V rose by more than that.
+    """
+    if lyapunov.size < 2:
+        return 0.0, 0
+    same = (zeta[1:] == mode) & (zeta[:-1] == mode) & (goal_index[1:] == goal_index[:-1])
+    rise = np.diff(lyapunov)[same]
+    rise = rise[np.isfinite(rise)]
+    if rise.size == 0:
+        return 0.0, 0
+    rising = rise > LYAPUNOV_TOLERANCE
+    return (float(rise.max()) if rising.any() else 0.0), int(np.count_nonzero(rising))
+
+
+def settled_rms(t: NDArray[np.float64], error: NDArray[np.float64]) -> tuple[float, float, float]:
+    """RMS and largest tracking error after the transient, and when the transient ended.
+
+    The transient ends at the first tick whose error is below ``SETTLED_ERROR``.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Tick times, s.
+    error : ndarray, shape (n,)
+        Distance from the body to the moving target, m.
+
+    Returns
+    -------
+    (float, float, float)
+        RMS (m) and maximum (m) of the error from that tick on, and its time (s); all NaN when
+        the error never falls below ``SETTLED_ERROR``.
+    """
+    below = np.flatnonzero(error < SETTLED_ERROR)
+    if below.size == 0:
+        return math.nan, math.nan, math.nan
+    tail = error[below[0] :]
+    return float(np.sqrt(np.mean(tail**2))), float(tail.max()), float(t[below[0]])
+
+
+def derived_metrics(result: Any) -> dict[str, Any]:
+    """The derived metrics a run's result supports (an empty dict for none).
+
+    Parameters
+    ----------
+    result : object
+        A unicycle ``SimResult`` (``command`` of shape (n, 2)), a ``QuadResult``
+        (``position`` and ``reference``), or anything else (no metrics).
+
+    Returns
+    -------
+    dict
+        ``mean_speed`` (m/s), ``omega_reversals_per_s``, ``v_at_cutoff_fraction`` (unicycle);
+        ``tracking_error_rms_settled``, ``tracking_error_max_settled`` (m), ``settled_at`` (s)
+        (a quad following a moving target); ``lyapunov_rise_max_tracking``,
+        ``lyapunov_rise_max_avoidance`` (m²) and ``lyapunov_rising_ticks_*`` (both robots).
+    """
+    out: dict[str, Any] = {}
+    t = getattr(result, "t", None)
+    if t is None or not isinstance(t, np.ndarray) or t.size == 0:
+        return out
+    command = getattr(result, "command", None)
+    if isinstance(command, np.ndarray) and command.ndim == 2 and command.shape[1] == 2:
+        from navstack.robots.unicycle.laws import SensorNoiseGains
+
+        out["mean_speed"] = float(np.mean(command[:, 0]))
+        out["omega_reversals_per_s"] = omega_reversals_per_s(t, command[:, 1], result.dt)
+        out["v_at_cutoff_fraction"] = fraction_at(command[:, 0], SensorNoiseGains().v_max)
+    if getattr(result, "moving", False):
+        err = np.linalg.norm(result.position - result.reference, axis=1)
+        rms, worst, at = settled_rms(t, err)
+        out["tracking_error_rms_settled"] = rms
+        out["tracking_error_max_settled"] = worst
+        out["settled_at"] = at
+    lyap, zeta = getattr(result, "lyapunov", None), getattr(result, "zeta", None)
+    goal_index = getattr(result, "goal_index", None)
+    if isinstance(lyap, np.ndarray) and isinstance(zeta, np.ndarray):
+        gi = goal_index if isinstance(goal_index, np.ndarray) else np.zeros_like(zeta)
+        for mode, name in ((0, "tracking"), (1, "avoidance")):
+            rise, n = lyapunov_rises(lyap, zeta, gi, mode)
+            out[f"lyapunov_rise_max_{name}"] = rise
+            out[f"lyapunov_rising_ticks_{name}"] = n
+    return out
