@@ -60,8 +60,9 @@ Write the report of a Monte Carlo results database: report.md and report.html wi
 table of every kind/scenario/law/planner side by side (success rate with its Wilson 95%
 interval, exit statuses, collisions and avoidance-region violations with the worst clearance
 minus r, time to goal, path length, switches, planning time, compute time per tick) and the
-figures beside them. Trials run outside the thesis's assumptions (disturbance bound above
-alpha = 0.03) get their own rows, flagged, never mixed with the others.
+figures beside them. Trials run outside the thesis's assumptions (a unicycle disturbance bound
+above the stated 0.03, a tenth of the controller's alpha = 0.3) get their own rows, flagged,
+never mixed with the others.
 """
 
 

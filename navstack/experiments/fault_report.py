@@ -17,9 +17,17 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from navstack.experiments.stats import FaultStats, is_violation, row_clearance, wilson_interval
-from navstack.sim.faults import FAULT_NAMES
+from navstack.robots.unicycle.laws import LAWS as UNICYCLE_LAWS
+from navstack.sim.faults import CONTROLLER_ALPHA, FAULT_NAMES, THESIS_DISTURBANCE_BOUND
 
-__all__ = ["FAULT_HEADER", "FaultStats", "fault_table", "row_faults", "summarize_faults"]
+__all__ = [
+    "FAULT_HEADER",
+    "FaultStats",
+    "fault_table",
+    "row_faults",
+    "size_text",
+    "summarize_faults",
+]
 
 
 def row_faults(row: Mapping[str, Any]) -> dict[str, float] | None:
@@ -130,6 +138,23 @@ def _pct(x: float, lo: float, hi: float) -> str:
     return f"{100 * x:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}]"
 
 
+def size_text(fault: str, size: float, law: str) -> str:
+    """A fault size for the table; a unicycle disturbance also in m/s and as a multiple of the
+    controller's α: ``10 (0.3 m/s, 1 α)``.
+
+    The unicycle's disturbance fault scales the thesis's realised bound δ̄ = 0.03 m/s, rad/s
+    (:data:`~navstack.sim.faults.THESIS_DISTURBANCE_BOUND`), a tenth of the α = 0.3 its laws
+    are designed for; a quad-rotor's scales the preset's α_i, the disturbance bound itself.
+    """
+    if fault == "none":
+        return "–"
+    first = fault.split("+")[0]
+    if first == "disturbance" and law in UNICYCLE_LAWS:
+        metres = size * THESIS_DISTURBANCE_BOUND
+        return f"{size:g} ({metres:.3g} m/s, {metres / CONTROLLER_ALPHA:.3g} α)"
+    return f"{size:g}"
+
+
 def fault_table(stats: Sequence[FaultStats]) -> tuple[tuple[str, ...], list[list[str]]]:
     """``(header, rows)`` of the fault table (columns :data:`FAULT_HEADER`)."""
     rows = []
@@ -139,7 +164,7 @@ def fault_table(stats: Sequence[FaultStats]) -> tuple[tuple[str, ...], list[list
             [
                 f"{s.scenario} / {s.law} / {s.planner}",
                 s.fault if s.label in ("none", f"{s.fault}={s.size:g}") else s.label,
-                "–" if s.fault == "none" else f"{s.size:g}",
+                size_text(s.fault, s.size, s.law),
                 str(s.n) + (f" (+{s.errors} errors)" if s.errors else ""),
                 str(s.violations),
                 _pct(s.violation_rate, s.violation_low, s.violation_high),

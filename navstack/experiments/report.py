@@ -1,7 +1,7 @@
 """The report of a Monte Carlo results database: numbers first, then Markdown, HTML, figures.
 
 :func:`summarize` groups the trials by spec, kind, scenario, law, planner and whether they ran
-within the thesis's assumptions (trials outside them, e.g. a disturbance bound above α, are
+within the thesis's assumptions (trials outside them, e.g. a disturbance bound above δ̄, are
 never mixed with the others) and returns a :class:`GroupStats` per group: success rate with
 its Wilson 95% interval, exit-status counts, collisions and avoidance-region violations with
 the worst clearance minus r and the seeds of every violating trial, and the samples of time
@@ -269,7 +269,7 @@ _NUMBER = re.compile(r"[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 
 def merge_reasons(reasons: Sequence[str]) -> str:
     """One text for several reasons that differ only in their numbers, with each varying
-    number shown as its range: ``disturbance bound 0.031–0.06 > α = 0.03``."""
+    number shown as its range: ``disturbance bound 0.031–0.06 > δ̄ = 0.03``."""
     if not reasons:
         return "outside"
     templates = {_NUMBER.sub("#", r) for r in reasons}
@@ -321,11 +321,19 @@ def claim_text(groups: Sequence[GroupStats]) -> str:
         who = f"{worst.label}, " if len(inside) > 1 else ""
         where = f" ({who}trial {worst.worst_trial})"
     value = worst.worst_clearance_minus_r if worst is not None else math.nan
+    head = "Safety claim (no avoidance-region violation within the thesis's assumptions): "
+    if n == 0:
+        return head + "no trials within the assumptions, so the claim is not tested here."
     verdict = "holds" if v == 0 else "FAILS"
+    low, high = wilson_interval(v, n)
+    rate = (
+        f"violation rate below {100 * high:.1f} % (Wilson 95 % upper bound)"
+        if v == 0
+        else f"violation rate {100 * v / n:.1f} % [{100 * low:.1f}, {100 * high:.1f}]"
+    )
     return (
-        f"Safety claim (no avoidance-region violation within the thesis's assumptions): "
-        f"{v} violation(s) in {n} trial(s), worst min clearance − r = {_fmt(value, 5)} m"
-        f"{where}: {verdict}."
+        f"{head}{v} violation(s) in {n} trial(s) ({rate}), worst min clearance − r = "
+        f"{_fmt(value, 5)} m{where}: {verdict}."
     )
 
 
@@ -409,9 +417,10 @@ def build_report(
         rep.add("h2", "⚠ Outside the thesis's assumptions (not covered by the proof)")
         rep.add(
             "p",
-            "These trials break an assumption of the safety proof (e.g. a disturbance bound "
-            "above α = 0.03); their numbers are reported apart and do not count toward the "
-            "claim above.",
+            "These trials break an assumption of the safety claim (e.g. a unicycle "
+            "disturbance bound above the thesis's δ̄ = 0.03 m/s, rad/s, a tenth of the "
+            "controller's α = 0.3; a quad-rotor one above the preset's α_i); their numbers "
+            "are reported apart and do not count toward the claim above.",
         )
         rep.add("table", (SUMMARY_HEADER, [summary_row(g) for g in outside]))
     if faults:

@@ -18,11 +18,14 @@ without touching the closed loop (:class:`~navstack.sim.loop.Simulation`,
   still assumes the run's own ``sensor_noise``. The noise is drawn as usual (the run's
   generator; only its size changes). Quad-rotor (exact sensing assumed): each sensed obstacle
   displaced by up to ``s`` × 0.1 r (:mod:`navstack.robots.quad.faults`).
-- **disturbance** s: the realised disturbance bound becomes ``s α``; the controller still
-  assumes the run's bound. Unicycle: α = :data:`THESIS_ALPHA` = 0.03 m/s, rad/s, the bound
-  of the thesis's experiments (section 3.1, ``|δ_i| <= α`` of (2.15)) and the run's default
-  (the laws' robust gain, also called α in (2.25), is 0.3: another number). Quad-rotor: the
-  preset's α_i of (4.1). The draws are the run's own, scaled.
+- **disturbance** s: the realised disturbance bound becomes ``s`` times the stated bound;
+  the controller still assumes the run's bound. Unicycle: the stated bound is
+  :data:`THESIS_DISTURBANCE_BOUND` δ̄ = 0.03 m/s, rad/s, the realised disturbance of the
+  thesis's experiments (section 3.1) and the run's default. It is *not* the controller's α:
+  section 3.1 picks α = :data:`CONTROLLER_ALPHA` = 0.3 in the laws (2.19)/(2.25) "to bound"
+  disturbances of ±0.03, and the proof's assumption is ``|δ_i| <= α`` of (2.15); so ``s`` =
+  10 is the bound the controller is designed for. Quad-rotor: the preset's α_i of (4.1),
+  which there is the disturbance bound itself. The draws are the run's own, scaled.
 - **disturbance_hold** (true/false, with or without ``disturbance``): the disturbance is
   *held* instead of drawn afresh each tick: every component at ± its (possibly scaled) bound,
   the signs drawn once per run from the run's generator (:class:`HeldDisturbance`; the
@@ -59,9 +62,10 @@ from navstack.errors import ConfigError
 from navstack.registry import unknown_name_message
 
 __all__ = [
+    "CONTROLLER_ALPHA",
     "FAULT_NAMES",
     "STATED_NOISE_FRACTION",
-    "THESIS_ALPHA",
+    "THESIS_DISTURBANCE_BOUND",
     "DropoutLatency",
     "FaultConfig",
     "fault_rng",
@@ -72,9 +76,15 @@ STATED_NOISE_FRACTION = 0.1
 """The stated sensor-noise bound as a fraction of r (unicycle assumption 2,
 :class:`~navstack.robots.unicycle.assumptions.UnicycleAssumptions` ``noise_fraction``)."""
 
-THESIS_ALPHA = 0.03
-"""α of the thesis's unicycle experiments (section 3.1), m/s and rad/s: the unit of the
-unicycle's disturbance fault."""
+THESIS_DISTURBANCE_BOUND = 0.03
+"""δ̄, the realised disturbance bound of the thesis's unicycle experiments (section 3.1,
+"disturbances of ±0.03"), m/s and rad/s: the unicycle runs' default and the unit of its
+disturbance fault. Not the controller's α (:data:`CONTROLLER_ALPHA`)."""
+
+CONTROLLER_ALPHA = 0.3
+"""α of the unicycle laws (2.19)/(2.25) as section 3.1 sets it (``SaturationGains.alpha``,
+``SensorNoiseGains.alpha``), m/s and rad/s: the bound the controller is designed for and the
+proof assumes (``|δ_i| <= α`` of (2.15)), ten times :data:`THESIS_DISTURBANCE_BOUND`."""
 
 FAULT_STREAM = 0xFA17
 """Second word of the fault generator's seed (:func:`fault_rng`)."""
@@ -101,7 +111,8 @@ class FaultConfig:
     noise : float or None
         Sensor noise bound as a multiple of ``0.1 r`` (None: the run's own).
     disturbance : float or None
-        Realised disturbance bound as a multiple of α (None: the run's own).
+        Realised disturbance bound as a multiple of the stated bound (unicycle: δ̄ = 0.03;
+        quad-rotor: the preset's α_i) (None: the run's own).
     disturbance_hold : bool
         The realised disturbance held at ± its bound for the whole run (signs drawn once)
         instead of a fresh uniform draw each tick.
@@ -206,7 +217,7 @@ class FaultConfig:
         if self.noise is not None:
             out.append(f"fault noise: bound {self.noise:g} x {STATED_NOISE_FRACTION:g} r")
         if self.disturbance is not None:
-            out.append(f"fault disturbance: bound {self.disturbance:g} α")
+            out.append(f"fault disturbance: bound {self.disturbance:g} x the stated bound")
         if self.accel is not None:
             out.append(f"fault accel: {self.accel:g} x the acceleration the proof needs")
         if self.period > 1:

@@ -22,7 +22,7 @@ UNITS = {
     "dropout": "ticks lost per dropout",
     "latency": "ticks late",
     "noise": "noise bound, × 0.1 r",
-    "disturbance": "disturbance bound, × α",
+    "disturbance": "disturbance bound, × the stated bound",
     "accel": "acceleration, × what the proof needs",
     "period": "control period, × dt",
 }

@@ -62,7 +62,7 @@ def _row(
         "status": status,
         "min_clearance_minus_r": mcr,
         "within_assumptions": int(within),
-        "assumptions": "" if within else "disturbance bound 0.05 > α = 0.03",
+        "assumptions": "" if within else "disturbance bound 0.05 > δ̄ = 0.03",
         "seed_sample": 100 + i,
         "seed_sim": 200 + i,
         "seed_planner": 300 + i,
@@ -99,18 +99,22 @@ def test_summary_counts_violations_and_keeps_outside_trials_apart() -> None:
     assert outside.worst_clearance_minus_r == pytest.approx(-0.35) and outside.worst_trial == 6
     assert [v["trial_index"] for v in outside.violating] == [4, 5, 6]
     assert outside.violating[0]["seed_sim"] == 204
-    assert outside.reasons == ("disturbance bound 0.05 > α = 0.03",)
+    assert outside.reasons == ("disturbance bound 0.05 > δ̄ = 0.03",)
     np.testing.assert_allclose(inside.samples["time_to_goal"], [50.0, 51.0])
     rep = build_report([inside, outside], [], db_name="x.sqlite", figures=False)
     md = rep.markdown()
     assert (
-        "0 violation(s) in 3 trial(s), worst min clearance − r = 0.02000 m (trial 1): holds" in md
+        "0 violation(s) in 3 trial(s) (violation rate below 56.1 % (Wilson 95 % upper bound)), "
+        "worst min clearance − r = 0.02000 m (trial 1): holds" in md
     )
-    assert "⚠ OUTSIDE: disturbance bound 0.05 > α = 0.03" in md
+    assert "⚠ OUTSIDE: disturbance bound 0.05 > δ̄ = 0.03" in md
     assert md.count("| s | unicycle_mission | bug_trap |") == 2
     assert "| bug_trap / saturation / rrt (outside) | 4 | avoidance_violation |" in md
     failing = build_report([summarize(rows[4:5])[0]], [], db_name="x", figures=False)
     assert "FAILS" not in failing.markdown()  # outside the assumptions: not part of the claim
+    # no trial within the assumptions: the claim is untested, not "0 in 0: holds"
+    assert "no trials within the assumptions, so the claim is not tested" in failing.markdown()
+    assert "0 violation(s) in 0 trial(s)" not in failing.markdown()
     bad = summarize([_row(0, "avoidance_violation", -0.01)])
     assert "1 violation(s) in 1 trial(s)" in build_report(bad, [], db_name="x").markdown()
     assert "FAILS" in build_report(bad, [], db_name="x").markdown()
@@ -119,9 +123,9 @@ def test_summary_counts_violations_and_keeps_outside_trials_apart() -> None:
 def test_outside_reasons_merge_into_ranges() -> None:
     from navstack.experiments.report import merge_reasons
 
-    reasons = ["disturbance bound 0.05 > α = 0.03", "disturbance bound 0.0412 > α = 0.03"]
-    assert merge_reasons(reasons) == "disturbance bound 0.0412–0.05 > α = 0.03"
-    assert merge_reasons(reasons[:1]) == "disturbance bound 0.05 > α = 0.03"
+    reasons = ["disturbance bound 0.05 > δ̄ = 0.03", "disturbance bound 0.0412 > δ̄ = 0.03"]
+    assert merge_reasons(reasons) == "disturbance bound 0.0412–0.05 > δ̄ = 0.03"
+    assert merge_reasons(reasons[:1]) == "disturbance bound 0.05 > δ̄ = 0.03"
     assert merge_reasons(["a 1", "b 2"]) == "a 1 (+1 other reason(s))"
 
 
@@ -196,7 +200,7 @@ def test_report_cli_writes_markdown_html_figures_and_csv(results: Path, tmp_path
     assert "# Monte Carlo report: report_test" in md
     assert "violation(s) in 4 trial(s)" in md  # trials 4 and 5 are outside the assumptions
     assert "## ⚠ Outside the thesis's assumptions" in md
-    assert md.count("⚠ OUTSIDE: disturbance bound 0.05 > α = 0.03") == 2
+    assert md.count("⚠ OUTSIDE: disturbance bound 0.05 > δ̄ = 0.03") == 2
     for name in ("success.png", "min_clearance.png", "time_to_goal.png", "planning_time.png"):
         assert (out / name).stat().st_size > 1000 and f"({name})" in md
     page = (out / "report.html").read_text()

@@ -300,7 +300,7 @@ def test_disturbance_above_alpha_is_flagged() -> None:
     cell = spec.cells[0]
     kind = get_kind(cell.kind)
     p = kind.sample(cell.params, cell.context, trial_seeds(0, 0).sample_rng())
-    assert kind.assumptions(p) == "disturbance bound 0.05 > α = 0.03"
+    assert kind.assumptions(p) == "disturbance bound 0.05 > δ̄ = 0.03 (0.167 α)"
     p["disturbance_bound"] = 0.03
     assert kind.assumptions(p) == ""
 

@@ -21,7 +21,7 @@ Contract of a kind (a :class:`TrialKind`, registered in
   :class:`~navstack.experiments.seeding.TrialSeeds`) seeds the simulation and the planner.
   It may raise: the runner records the error text and goes on.
 - ``assumptions(realised)`` returns ``""`` when the trial is within the thesis's
-  assumptions, else a short reason (e.g. ``"disturbance bound 0.05 > α = 0.03"``); reports
+  assumptions, else a short reason (e.g. ``"disturbance bound 0.05 > δ̄ = 0.03 (0.167 α)"``); reports
   keep such trials in their own rows.
 
 The runner measures the compute time around ``run`` and divides by ``metrics["ticks"]``

@@ -39,15 +39,22 @@ from navstack.robots.unicycle.laws import LAWS
 from navstack.robots.unicycle.scenario import LAYERS, RunSpec, thesis_disturbance
 from navstack.sequencing import SequencerConfig
 from navstack.sequencing.navigator import ReplanConfig
-from navstack.sim.faults import faults_from_mapping
+from navstack.sim.faults import (
+    CONTROLLER_ALPHA,
+    THESIS_DISTURBANCE_BOUND,
+    faults_from_mapping,
+)
 from navstack.sim.loop import SimConfig
 from navstack.world.fcl_world import World
 from navstack.world.mapfile import load_map
 from navstack.world.shapes import Circle
 from navstack.world.spec import MapSpec
 
-ALPHA = 0.03
-"""The disturbance bound α of the thesis's unicycle experiments (section 3.1), m/s and rad/s."""
+DISTURBANCE_BOUND = THESIS_DISTURBANCE_BOUND
+"""δ̄ = 0.03 m/s, rad/s: the realised disturbance bound of the thesis's unicycle experiments
+(section 3.1), the studies' default and the bound their safety claim is stated within. The
+controller's own α is 0.3 (:data:`~navstack.sim.faults.CONTROLLER_ALPHA`): a trial above δ̄
+may still be within what the controller is designed for, but it is reported apart."""
 
 # -- unicycle_mission ------------------------------------------------------------------------
 
@@ -56,7 +63,8 @@ _UNICYCLE_PARAMS: dict[str, str] = {
     "duration": "time limit, s (default 120)",
     "extend_duration": "limit: plan length / 0.3 m/s, twice that with replanning (default true)",
     "dt": "control period, s (default 0.01)",
-    "disturbance_bound": "bound of each disturbance component, m/s, rad/s (default α = 0.03)",
+    "disturbance_bound": "bound of each disturbance component, m/s, rad/s "
+    "(default δ̄ = 0.03; the controller's α is 0.3)",
     "sensor_noise": "closest-point noise bound, m (default 0)",
     "sensor_range": "sensing range, m (default 3)",
     "feedforward": "goal, target or none (default goal)",
@@ -79,7 +87,7 @@ _DEFAULTS: dict[str, Any] = {
     "duration": 120.0,
     "extend_duration": True,
     "dt": 0.01,
-    "disturbance_bound": ALPHA,
+    "disturbance_bound": DISTURBANCE_BOUND,
     "sensor_noise": 0.0,
     "sensor_range": 3.0,
     "feedforward": "goal",
@@ -307,7 +315,10 @@ def _run_unicycle(
 
 def _unicycle_assumptions(realised: Mapping[str, Any]) -> str:
     d = float(realised["disturbance_bound"])
-    out = [f"disturbance bound {d:g} > α = {ALPHA:g}"] if d > ALPHA + 1e-12 else []
+    out = []
+    if d > DISTURBANCE_BOUND + 1e-12:
+        ratio = d / CONTROLLER_ALPHA
+        out.append(f"disturbance bound {d:g} > δ̄ = {DISTURBANCE_BOUND:g} ({ratio:.3g} α)")
     slip = thesis_disturbance(str(realised.get("law", "")), d).lateral
     if slip > UnicycleAssumptions().max_lateral_slip:  # the sensor-noise law's δ_2 (item 1)
         out.append(f"lateral slip {slip:g} m/s (the claim assumes none)")

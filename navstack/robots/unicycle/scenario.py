@@ -35,7 +35,12 @@ from navstack.robots.unicycle.result import SimResult
 from navstack.robots.unicycle.shared import FeedForward, SharedController, SharedControllerConfig
 from navstack.robots.unicycle.target_speed import TargetSpeedLaw
 from navstack.sensors.range_sensor import RangeSensor, RangeSensorConfig
-from navstack.sim.faults import STATED_NOISE_FRACTION, THESIS_ALPHA, FaultConfig, fault_rng
+from navstack.sim.faults import (
+    STATED_NOISE_FRACTION,
+    THESIS_DISTURBANCE_BOUND,
+    FaultConfig,
+    fault_rng,
+)
 from navstack.sim.loop import GoalSource, SimConfig
 from navstack.world.fcl_world import World
 from navstack.world.spec import MapSpec
@@ -271,7 +276,7 @@ def _faulted_parts(spec: MapSpec, run: RunSpec) -> tuple[AvoidanceLayer, RangeSe
         noise = f.noise * STATED_NOISE_FRACTION * spec.robot_radius
     bound = run.disturbance_bound
     if f.disturbance is not None:
-        bound = f.disturbance * THESIS_ALPHA
+        bound = f.disturbance * THESIS_DISTURBANCE_BOUND
     sensor = RangeSensor(RangeSensorConfig(range=run.sensor_range, noise_bound=noise))
     controller = build_controller(spec, run)
     if f.dropout or f.latency:

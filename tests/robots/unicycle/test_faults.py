@@ -29,7 +29,7 @@ from navstack.robots.unicycle.scenario import RunSpec, _faulted_parts, run_unicy
 from navstack.robots.unicycle.shared import SharedController, SharedControllerConfig
 from navstack.sensors.range_sensor import RangeSensor, RangeSensorConfig
 from navstack.sim.faults import (
-    THESIS_ALPHA,
+    THESIS_DISTURBANCE_BOUND,
     DropoutLatency,
     FaultConfig,
     fault_rng,
@@ -202,14 +202,14 @@ def test_scaled_disturbance_and_noise_exceed_what_the_controller_assumes() -> No
     spec = _map()
     run = _short(sensor_noise=0.05, faults=FaultConfig(disturbance=4.0, noise=3.0))
     controller, sensor, dist = _faulted_parts(spec, run)
-    assert dist.bounds == (4.0 * THESIS_ALPHA, 0.0, 4.0 * THESIS_ALPHA)
-    assert dist.forward > THESIS_ALPHA
+    assert dist.bounds == (4.0 * THESIS_DISTURBANCE_BOUND, 0.0, 4.0 * THESIS_DISTURBANCE_BOUND)
+    assert dist.forward > THESIS_DISTURBANCE_BOUND
     assert sensor.config.noise_bound == pytest.approx(3.0 * 0.1 * spec.robot_radius)
     guard = controller.config.guard  # type: ignore[attr-defined]
     assert (guard.forward_bound, guard.noise_bound) == (0.03, 0.05)  # what it assumes
     # the drawn disturbance really reaches past α: the simulation's own draws, scaled
     deltas = dist.sample(np.random.default_rng(0), 2000)
-    assert THESIS_ALPHA < np.abs(deltas[:, 0]).max() <= 4.0 * THESIS_ALPHA
+    assert THESIS_DISTURBANCE_BOUND < np.abs(deltas[:, 0]).max() <= 4.0 * THESIS_DISTURBANCE_BOUND
 
 
 def test_a_held_disturbance_stays_at_its_bound_for_the_whole_run() -> None:
@@ -217,7 +217,9 @@ def test_a_held_disturbance_stays_at_its_bound_for_the_whole_run() -> None:
     run = _short(faults=FaultConfig(disturbance_hold=True, disturbance=3.0))
     _, _, dist = _faulted_parts(spec, run)
     deltas = dist.sample(np.random.default_rng(5), 500)
-    bound = np.array([3.0 * THESIS_ALPHA, 0.0, 3.0 * THESIS_ALPHA])  # saturation law: no slip
+    bound = np.array(
+        [3.0 * THESIS_DISTURBANCE_BOUND, 0.0, 3.0 * THESIS_DISTURBANCE_BOUND]
+    )  # saturation law: no slip
     assert np.array_equal(np.abs(deltas), np.tile(bound, (500, 1)))  # at ± the bound, held
     assert np.all(deltas == deltas[0])
     again = dist.sample(np.random.default_rng(5), 500)
@@ -238,7 +240,9 @@ def test_a_held_disturbance_within_its_bound_is_inside_the_assumptions() -> None
     assert check_unicycle(spec, _short(faults=alone)) == []
     scaled = FaultConfig(disturbance_hold=True, disturbance=2.0)
     assert scaled.outside_assumptions
-    assert check_unicycle(spec, _short(faults=scaled)) == ["fault disturbance: bound 2 α"]
+    assert check_unicycle(spec, _short(faults=scaled)) == [
+        "fault disturbance: bound 2 x the stated bound"
+    ]
     assert faults_from_mapping({"disturbance_hold": 1}).disturbance_hold is True
     with pytest.raises(ConfigError, match=r"^fault disturbance_hold must be true or false, got 2$"):
         faults_from_mapping({"disturbance_hold": 2})
@@ -425,3 +429,19 @@ def test_fault_summary_and_figure_on_hand_made_rows() -> None:
     fig = fault_figure(stats)
     gids = {a.get_gid() for ax in fig.axes for a in ax.get_children()}
     assert {"rate:dropout", "worst:dropout", "rate:period", "baseline", "zero"} <= gids
+
+
+def test_the_controllers_alpha_and_the_disturbance_bound_are_two_numbers() -> None:
+    from navstack.experiments.fault_report import size_text
+    from navstack.robots.unicycle.laws import SaturationGains, SensorNoiseGains
+    from navstack.sim.faults import CONTROLLER_ALPHA
+
+    # section 3.1: α = 0.3 in the laws, chosen "to bound" realised disturbances of ±0.03
+    assert CONTROLLER_ALPHA == SaturationGains().alpha == SensorNoiseGains().alpha == 0.3
+    assert THESIS_DISTURBANCE_BOUND == 0.03
+    assert RunSpec().disturbance_bound == THESIS_DISTURBANCE_BOUND
+    # a held-disturbance size of 10 is the controller's own α
+    assert size_text("disturbance", 10.0, "saturation") == "10 (0.3 m/s, 1 α)"
+    assert size_text("disturbance", 2.0, "sensor_noise") == "2 (0.06 m/s, 0.2 α)"
+    assert size_text("disturbance", 2.0, "chapter5") == "2"  # the quad's unit is α_i itself
+    assert size_text("none", 0.0, "saturation") == "–"
