@@ -8,10 +8,31 @@ notes: >
   is large because the switch (5.2) brakes on ||v||^2 cos(theta) / (2 ||U_max||).
 defaults: {scenario: fig6_1, seed: 0}
 runs:
+  # (an "rrt + translational" run was dropped: over this map the plan is the straight line to
+  # the goal, so it flew the same path with every number identical)
   - {label: translational}
-  - {label: rrt + translational, planner: rrt}
 claims:
   - {run: all, metric: status, op: "==", value: reached_goal}
   - {run: all, metric: min_clearance_minus_r, op: ">=", value: -0.001,
      why: "never inside the avoidance region"}
   - {run: translational, metric: switches, op: ">=", value: 1, why: "the sphere forces avoidance"}
+  - {run: translational, metric: lyapunov_rise_max_tracking, op: "<=", value: 1.0e-9,
+     why: "V (5.7) never rises between ticks in tracking mode with the same goal, m^2"}
+thesis:
+  - quote: >
+      This Lyapunov derivative is monotonically decreasing and therefore shows that the system
+      is stable
+    why: >
+      V (5.7) of the error to the goal, recorded each tick, does not rise between two ticks
+      of one avoidance spell (largest tick-to-tick rise, m^2); Fig 6.1's V plot marks the
+      switches with dashed lines
+    run: translational
+    metric: lyapunov_rise_max_avoidance
+    op: "<="
+    value: 1.0e-9
+    reason: >
+      V is the goal-tracking error's (5.7); in avoidance the controller brakes away from the
+      sphere (its own subsystem with its own argument), not toward the goal, so the goal's V
+      may rise there; the rise is the number shown, in the ticks counted by
+      lyapunov_rising_ticks_avoidance (metrics.csv); in tracking V never rises (a guarantee
+      above)

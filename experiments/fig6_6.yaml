@@ -17,3 +17,18 @@ claims:
   - {run: all, metric: switches, op: ">=", value: 1, why: "the sphere on the circle forces avoidance"}
   - {run: all, metric: status, op: "==", value: reached_goal,
      why: "back within the goal tolerance of the target at the end"}
+thesis:
+  - quote: >
+      The experimental data shows the robot is able to effectively track a moving trajectory
+      while avoiding obstacles
+    why: >
+      RMS distance from the flown body centre to the moving target after the transient (from
+      the first tick within 0.25 m of it), at most r = 0.25 m, m
+    run: rigid body
+    metric: tracking_error_rms_settled
+    op: "<="
+    value: 0.25
+    reason: >
+      the sphere sits on the target's circle, so every lap the robot leaves the target to go
+      round it, and its v_max of 0.4 m/s equals the target's speed (1 m x 0.4 rad/s): after a
+      detour it cannot catch up; the thesis's figure gives no error to compare with

@@ -35,7 +35,8 @@ TABLE_COLUMNS = (
     "tracking_error_rms",
     "max_tracking_gap",
 )
-"""Metrics shown in the report table when any run has them."""
+"""Metrics shown in the report table when any run has them (with every metric a claim checks,
+and the tick count beside a Lyapunov rise)."""
 
 
 def slug(label: str) -> str:
@@ -110,7 +111,10 @@ def write_experiment(out: Path, result: ExperimentResult, *, figures: bool = Tru
         written += run_files[label]
     if figures:
         written += _overview(out, result)
-    columns = [c for c in TABLE_COLUMNS if any(c in r.metrics for r in result.runs.values())]
+    claimed = [c.claim.metric for c in (*result.claims, *result.thesis)]
+    claimed += [m.replace("_rise_max_", "_rising_ticks_") for m in claimed if "_rise_max_" in m]
+    wanted = list(dict.fromkeys([*TABLE_COLUMNS, *claimed]))
+    columns = [c for c in wanted if any(c in r.metrics for r in result.runs.values())]
     p = out / "metrics.csv"
     with p.open("w", newline="") as fh:
         w = csv.writer(fh)
