@@ -3,10 +3,10 @@
 # input-disturbance-and-saturation law (2.25)), each with
 # its own five unplanned obstacles placed at random (valid: clear of the walls and of each
 # other, not within r + 0.5 m of the start or the goal), its own disturbance bound drawn
-# within the thesis's alpha = 0.03 and its own disturbance realisation and planner seed.
+# within the thesis's realised bound 0.03 (delta-bar; the controller's alpha is 0.3) and its own disturbance realisation and planner seed.
 # The claim checked: no trial enters an avoidance region (min clearance - r >= 0).
 name: bug_trap_1000
-description: Bug Trap, RRT + saturation law, 5 random unplanned obstacles, disturbance within alpha
+description: Bug Trap, RRT + saturation law, 5 random unplanned obstacles, disturbance within the thesis's bound 0.03
 kind: unicycle_mission
 master_seed: 2020
 trials: 1000

@@ -1,5 +1,5 @@
 # Random valid start and goal anywhere on the Bug Trap map (at least 10 m apart, 1 m beyond r
-# from every wall), random heading, five random unplanned obstacles, disturbance within alpha.
+# from every wall), random heading, five random unplanned obstacles, disturbance within the thesis's bound 0.03.
 name: bug_trap_random_endpoints
 description: Bug Trap map, random start, goal and unplanned obstacles, RRT + saturation law
 kind: unicycle_mission

@@ -5,7 +5,7 @@
 # line; the layer does all the avoiding. dt = 0.02 s and the commands of the whole study (one
 # database, one report): see compare_unicycle.yaml.
 name: compare_forest
-description: Avoidance layers (shared, apf, dwa, cbf) in a random forest of 20 trees; RRT, saturation law, disturbance within alpha, dt 0.02 s
+description: Avoidance layers (shared, apf, dwa, cbf) in a random forest of 20 trees; RRT, saturation law, disturbance within the thesis's bound 0.03, dt 0.02 s
 kind: unicycle_mission
 master_seed: 2027
 trials: 500

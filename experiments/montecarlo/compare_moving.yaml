@@ -8,7 +8,7 @@
 # dt = 0.02 s and the commands of the whole study (one database, one report): see
 # compare_unicycle.yaml; add this file to the --run list.
 name: compare_moving
-description: Avoidance layers (shared, apf, dwa, cbf) among eight obstacles crossing the path at up to 0.5 m/s; RRT, saturation law, disturbance within alpha, dt 0.02 s
+description: Avoidance layers (shared, apf, dwa, cbf) among eight obstacles crossing the path at up to 0.5 m/s; RRT, saturation law, disturbance within the thesis's bound 0.03, dt 0.02 s
 kind: unicycle_mission
 master_seed: 2028
 trials: 500

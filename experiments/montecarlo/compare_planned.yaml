@@ -5,7 +5,7 @@
 # The same plan (RRT seed), sequencer, sensor, robot, disturbance and seeds for every layer.
 # dt = 0.02 s, and the commands of the whole study: see compare_unicycle.yaml.
 name: compare_planned
-description: Avoidance layers (shared, apf, dwa, cbf) on the Bug Trap and a narrow passage behind an RRT plan, saturation law, disturbance within alpha, dt 0.02 s
+description: Avoidance layers (shared, apf, dwa, cbf) on the Bug Trap and a narrow passage behind an RRT plan, saturation law, disturbance within the thesis's bound 0.03, dt 0.02 s
 kind: unicycle_mission
 master_seed: 2030
 trials: 500

@@ -18,7 +18,7 @@
 #       experiments/montecarlo/compare_{unicycle,planned,forest,moving,quad,quad_field}.yaml
 # (each spec also runs alone: navstack montecarlo SPEC --db out/montecarlo/compare.sqlite)
 name: compare_unicycle
-description: Avoidance layers (shared, apf, dwa, cbf) on Fig 3.1 and the Fig 3.2 field, the controller alone fed the goal, saturation law, disturbance within alpha, dt 0.02 s
+description: Avoidance layers (shared, apf, dwa, cbf) on Fig 3.1 and the Fig 3.2 field, the controller alone fed the goal, saturation law, disturbance within the thesis's bound 0.03, dt 0.02 s
 kind: unicycle_mission
 master_seed: 2026
 trials: 500

@@ -2,7 +2,7 @@
 # (dropout_hold: the missed readings are flagged and the last delivered one is re-used, stale
 # by up to the dropout's length), so the two reports compare blind against held dropouts.
 # Same scenario and settings as faults_unicycle.yaml: the obstacle field, the saturation law
-# alone, disturbance alpha = 0.03, sensor noise 0.1 r = 0.035 m, dt = 0.01 s.
+# alone, disturbance bound 0.03 (delta-bar), sensor noise 0.1 r = 0.035 m, dt = 0.01 s.
 name: faults_dropout_hold_unicycle
 description: Obstacle field, saturation law alone, dropouts with the last reading held (4 sizes)
 kind: unicycle_mission

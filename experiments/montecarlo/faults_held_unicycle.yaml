@@ -1,7 +1,8 @@
 # A held disturbance on the unicycle (issue 7): faults_unicycle.yaml's disturbance fault is
 # drawn afresh each tick and averages out over a manoeuvre; here every component is held at
 # +- its bound for the whole run (signs drawn once per trial), at 1 (inside the assumptions:
-# a constant delta within alpha), 2, 3, 5, 10 and 30 times alpha = 0.03 m/s, rad/s. Same
+# a constant delta within the bound), 2, 3, 5, 10 and 30 times delta-bar = 0.03 m/s, rad/s
+# (10 times is the controller's alpha = 0.3). Same
 # scenario and settings as faults_unicycle.yaml: the obstacle field, the saturation law
 # alone, sensor noise 0.1 r = 0.035 m, dt = 0.01 s; {} is the unfaulted baseline.
 name: faults_held_unicycle

@@ -1,9 +1,9 @@
 # Fault injection on the unicycle (issue 7): the obstacle field of thesis Fig 3.2, the
 # saturation law (2.25) alone (no planner), designed at its stated bounds (disturbance
-# alpha = 0.03, sensor noise 0.1 r = 0.035 m, dt = 0.01 s). Each trial draws one fault and
+# bound 0.03 (delta-bar), sensor noise 0.1 r = 0.035 m, dt = 0.01 s). Each trial draws one fault and
 # size from the list below (about 60 trials each); {} is the unfaulted baseline. Sizes:
 # dropout and latency in ticks (dropouts start with probability 0.02 per delivered
-# reading), noise in multiples of 0.1 r, disturbance in multiples of alpha, accel as a
+# reading), noise in multiples of 0.1 r, disturbance in multiples of delta-bar = 0.03, accel as a
 # fraction of the 2 v_limit / dt the proof needs (0.01 = 3 m/s^2), period in ticks.
 name: faults_unicycle
 description: Obstacle field, saturation law alone, one fault per trial (6 faults x 4 sizes + none)

@@ -1,4 +1,4 @@
-# Liveness suite, unicycle: the thesis's own disturbance bound alpha = 0.3 (section 3.1 picks
+# Liveness suite, unicycle: the controller's own alpha = 0.3 (section 3.1 picks
 # alpha = 0.3 in the laws' gains; the studies' assumption is 0.03) as the bound of every
 # disturbance component (the CLI's `--disturbance 0.3`), behind a plan, on Fig 3.2's field and
 # a grazing line, a goal behind an obstacle, the 1.0 m gap, the L-shaped and the blocked corridor

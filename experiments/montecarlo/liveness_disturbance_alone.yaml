@@ -1,4 +1,4 @@
-# Liveness suite, unicycle: the disturbance bound alpha = 0.3 (`--disturbance 0.3`) with the
+# Liveness suite, unicycle: the disturbance bound 0.3 (the controller's alpha) (`--disturbance 0.3`) with the
 # controller alone (planner none, fed the goal) on Fig 3.2's field (the issue: every run
 # stalled, 3 of 3 seeds, both laws), Fig 3.1, a grazing line (0 mm) and the goal behind an
 # obstacle. Outside the safety claim's assumptions (bound > 0.03), reported in own rows.

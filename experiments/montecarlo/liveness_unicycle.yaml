@@ -1,7 +1,7 @@
 # Liveness suite, unicycle (issue 14): does the robot arrive where a path with clearance >= r
 # exists? One scenario per failure class, both laws, the plan-and-execute default (RRT, path
 # following, replanning, adaptive margin), each trial with its own disturbance bound and
-# realisation within alpha and its own planner seed:
+# realisation within the bound 0.03 and its own planner seed:
 #   graze_*: the straight line passes 0, 5, 30, 100 mm from a round obstacle's surface;
 #   behind: the goal just behind an obstacle near the straight line;
 #   hole_10 / hole_14: a 1.0 m / 1.4 m gap in a wall (r = 0.25 m; 1.0 m needs a lower margin);

@@ -1,6 +1,6 @@
 # Liveness suite, unicycle, the controller alone (planner none, fed the goal): the grazing
 # lines and the goal behind an obstacle, where the thesis's switch (2.4) said "safe" and the
-# guard parked the robot in tracking mode; and the thesis's own disturbance bound alpha = 0.3
+# guard parked the robot in tracking mode; and the controller's own alpha = 0.3 as the disturbance bound
 # through Fig 3.2's field. Both laws.
 name: liveness_unicycle_alone
 description: Liveness classes for the unicycle's controller alone (grazing lines, goal behind an obstacle, disturbance up to 0.3)

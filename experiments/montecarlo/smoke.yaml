@@ -1,5 +1,5 @@
 # A quick check of the Monte Carlo engine: 2 laws x (RRT, the controller alone) on the Bug
-# Trap, 5 random unplanned obstacles, disturbance bound drawn within the thesis's alpha.
+# Trap, 5 random unplanned obstacles, disturbance bound drawn within the thesis's 0.03.
 # Runs are cut at 30 s of simulated time, so most end in a timeout: this spec exercises the
 # machinery (seeding, storage, resume, back ends, report), it does not measure success.
 name: smoke
