@@ -27,6 +27,10 @@ LYAPUNOV_TOLERANCE = 1e-9
 SETTLED_ERROR = 0.25
 """Tracking error below which a moving-target run has left its transient, m."""
 
+MET_BAND = 0.5
+"""An unplanned obstacle counts as met when the robot centre comes within ``r + MET_BAND`` of
+its surface, m: within half a metre of its avoidance region."""
+
 
 def omega_reversals_per_s(t: NDArray[np.float64], omega: NDArray[np.float64], dt: float) -> float:
     """Sign reversals of ω per second, counting only values with ``|ω| >= OMEGA_VISIBLE``.
@@ -118,6 +122,39 @@ def settled_rms(t: NDArray[np.float64], error: NDArray[np.float64]) -> tuple[flo
         return math.nan, math.nan, math.nan
     tail = error[below[0] :]
     return float(np.sqrt(np.mean(tail**2))), float(tail.max()), float(t[below[0]])
+
+
+def obstacles_met(
+    positions: NDArray[np.float64],
+    centers: NDArray[np.float64],
+    radii: NDArray[np.float64],
+    r: float,
+    band: float = MET_BAND,
+) -> int:
+    """How many static circles the robot came within ``r + band`` of (surface to centre).
+
+    Parameters
+    ----------
+    positions : ndarray, shape (n, 2)
+        Robot centre per tick, m.
+    centers : ndarray, shape (k, 2)
+        Circle centres, m.
+    radii : ndarray, shape (k,)
+        Circle radii, m.
+    r : float
+        Avoidance radius, m.
+    band : float, optional
+        Distance beyond ``r`` that still counts as met, m.
+
+    Returns
+    -------
+    int
+        The number of circles met (0 for no ticks or no circles).
+    """
+    if positions.size == 0 or centers.size == 0:
+        return 0
+    d = np.linalg.norm(positions[:, None, :2] - centers[None, :, :], axis=2) - radii[None, :]
+    return int(np.count_nonzero(d.min(axis=0) <= r + band))
 
 
 def derived_metrics(result: Any) -> dict[str, Any]:

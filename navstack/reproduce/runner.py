@@ -231,12 +231,32 @@ def run_unicycle_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
         extend_duration=duration is None,
         replan=ReplanConfig(enabled=False),  # the thesis plans once
     )
-    return RunOutcome(label=run.label, metrics=_metrics(mission), result=mission, settings=s)
+    metrics = {**_metrics(mission), **_unplanned_met(spec, mission)}
+    return RunOutcome(label=run.label, metrics=metrics, result=mission, settings=s)
 
 
 def _metrics(mission: Any) -> dict[str, Any]:
     """A mission's metrics and the derived metrics of its run."""
     return {**mission.metrics(), **derived_metrics(mission.sim)}
+
+
+def _unplanned_met(spec: ExperimentSpec, mission: Any) -> dict[str, Any]:
+    """``unplanned_met``: the map's static unplanned circles the unicycle came near
+    (:func:`~navstack.reproduce.derived.obstacles_met`); empty without any."""
+    import numpy as np
+
+    from navstack.reproduce.derived import obstacles_met
+    from navstack.world.shapes import Circle
+
+    assert spec.map is not None
+    m = load_map(spec.map)
+    circles = [o for o in m.unplanned if isinstance(o, Circle)]
+    if not circles or mission.sim is None or m.motion:
+        return {}
+    centers = np.array([c.center for c in circles], dtype=float)
+    radii = np.array([c.radius for c in circles], dtype=float)
+    met = obstacles_met(mission.sim.state[:, :2], centers, radii, m.robot_radius)
+    return {"unplanned_met": met, "unplanned_count": len(circles)}
 
 
 @EXPERIMENT_KINDS.register("teleop")
