@@ -50,9 +50,9 @@ def test_settled_rms_starts_at_the_first_small_error() -> None:
 
 def test_obstacles_met_counts_circles_passed_within_the_band() -> None:
     path = np.array([[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]])
-    centers = np.array([[5.0, 1.5], [5.0, 3.0], [20.0, 0.0]])
+    centers = np.array([[5.0, 1.4], [5.0, 3.0], [20.0, 0.0]])
     radii = np.array([0.6, 0.6, 1.0])
-    # surface distances 0.9, 2.4, 9.0: with r = 0.35 and a 0.5 m band, only the first is met
+    # surface distances 0.8, 2.4, 9.0: with r = 0.35 and a 0.5 m band, only the first is met
     assert obstacles_met(path, centers, radii, 0.35) == 1
     assert obstacles_met(path, centers, radii, 0.35, band=2.1) == 2
     assert obstacles_met(path, np.zeros((0, 2)), np.zeros(0), 0.35) == 0
