@@ -113,6 +113,7 @@ def _stats(key: tuple[str, str, str, str, str, bool], rows: list[Mapping[str, An
         "switches": _floats(ran, "switches"),
         "planning_time": _floats(ran, "planning_time"),
         "compute_time_per_tick": _floats(ran, "compute_time_per_tick"),
+        "unplanned_met": _floats(ran, "unplanned_met"),
     }
     reasons = tuple(sorted({str(r["assumptions"]) for r in rows if r.get("assumptions")}))
     return GroupStats(
@@ -309,6 +310,31 @@ def summary_row(g: GroupStats) -> list[str]:
     ]
 
 
+ENCOUNTER_HEADER = (
+    "group",
+    "trials",
+    "min",
+    "median [IQR]",
+    "max",
+    "trials meeting 0 / 1 / 2 / ≥ 3",
+)
+"""Columns of the table of unplanned obstacles met per trial."""
+
+
+def encounter_row(g: GroupStats) -> list[str]:
+    """One row of the encounters table: the distribution of ``unplanned_met`` in ``g``."""
+    a = g.samples["unplanned_met"]
+    counts = [int(np.sum(a == k)) for k in (0, 1, 2)] + [int(np.sum(a >= 3))]
+    return [
+        g.label,
+        str(a.size),
+        f"{a.min():.0f}",
+        _median_iqr(a, digits=0),
+        f"{a.max():.0f}",
+        " / ".join(map(str, counts)),
+    ]
+
+
 def claim_text(groups: Sequence[GroupStats]) -> str:
     """The safety claim as a number: violations among the trials within the assumptions."""
     inside = [g for g in groups if g.within]
@@ -408,6 +434,15 @@ def build_report(
             rep.add("p", f"... and {len(violating) - 50} more violating trial(s).")
     inside = [g for g in groups if g.within]
     outside = [g for g in groups if not g.within]
+    met = [g for g in groups if g.samples.get("unplanned_met", np.zeros(0)).size]
+    if met:
+        rep.add("h2", "Unplanned obstacles met per trial")
+        rep.add(
+            "p",
+            "An unplanned obstacle is met when the robot centre comes within r + 0.5 m of its "
+            "surface; trials with moving obstacles are not counted.",
+        )
+        rep.add("table", (ENCOUNTER_HEADER, [encounter_row(g) for g in met]))
     rep.add("h2", "Within the thesis's assumptions")
     if inside:
         rep.add("table", (SUMMARY_HEADER, [summary_row(g) for g in inside]))

@@ -198,9 +198,11 @@ def check_unplanned(
             where.fail(f"expected map, none or a random placement, got {value!r}")
         return value
     data = P.mapping(value, where)
+    if data.get("placement") == "on_plan":
+        return _check_on_plan(data, where, count=count, radius=radius)
     P.check_keys(data, _UNPLANNED_KEYS, where)
     if data.get("placement") != "random":
-        where.key("placement").fail(f"expected random, got {data.get('placement')!r}")
+        where.key("placement").fail(f"expected random or on_plan, got {data.get('placement')!r}")
     out: dict[str, Any] = {"placement": "random", "margin": 0.5, "gap": 0.1, "attempts": 2000}
     out.update(data)
     out["count"] = P.check_number_param(out.get("count", count), where.key("count"), minimum=0)
@@ -221,6 +223,113 @@ def check_unplanned(
     elif "heading" in out:
         where.key("heading").fail("a heading needs a speed")
     return out
+
+
+_ON_PLAN_KEYS = ("placement", "count", "radius", "offset", "margin", "gap", "attempts")
+
+
+def _check_on_plan(
+    data: Mapping[str, Any], where: Where, *, count: float, radius: float
+) -> dict[str, Any]:
+    """An ``on_plan`` placement: ``count`` circles on the trial's own plan (see
+    :func:`place_on_plan`), ``offset`` (m, fixed or drawn, signed) off its line."""
+    P.check_keys(data, _ON_PLAN_KEYS, where)
+    out: dict[str, Any] = {
+        "placement": "on_plan",
+        "offset": 0.0,
+        "margin": 0.5,
+        "gap": 0.1,
+        "attempts": 2000,
+    }
+    out.update(data)
+    out["count"] = P.check_number_param(out.get("count", count), where.key("count"), minimum=0)
+    lo, hi = P.number_range(out["count"])
+    if lo != math.floor(lo) or hi != math.floor(hi):
+        where.key("count").fail("expected whole numbers")
+    out["radius"] = P.check_number_param(out.get("radius", radius), where.key("radius"), minimum=0)
+    if P.number_range(out["radius"])[0] <= 0:
+        where.key("radius").fail("expected radii > 0")
+    out["offset"] = P.check_number_param(out["offset"], where.key("offset"))
+    out["margin"] = P.number(out["margin"], where.key("margin"), minimum=0.0)
+    out["gap"] = P.number(out["gap"], where.key("gap"), minimum=0.0)
+    out["attempts"] = P.whole(out["attempts"], where.key("attempts"), minimum=1)
+    return out
+
+
+def place_on_plan(
+    cfg: Mapping[str, Any],
+    spec: MapSpec,
+    static: World,
+    path: np.ndarray,
+    rng: np.random.Generator,
+) -> list[dict[str, Any]]:
+    """Circles placed on a plan, so the robot following it must meet them.
+
+    Each circle's centre is drawn at a uniform arc length along ``path`` and moved ``offset``
+    m (a draw of ``cfg["offset"]``, signed, to the left of the direction of travel) along the
+    segment's normal; it must stay ``gap`` m clear of the static obstacles and of the circles
+    placed before it, and more than ``r + margin`` from the plan's two ends (start and goal).
+    With ``|offset| < radius + r`` the plan's line crosses the circle's avoidance region.
+
+    Parameters
+    ----------
+    cfg : mapping
+        The checked ``on_plan`` placement (count, radius, offset, margin, gap, attempts).
+    spec : MapSpec
+        The trial's map (its robot radius r).
+    static : World
+        The static obstacles.
+    path : ndarray, shape (m, 2)
+        The plan's waypoints, m (m >= 2).
+    rng : numpy.random.Generator
+        The trial's sample generator.
+
+    Returns
+    -------
+    list of dict
+        ``{"id": "on-plan-k", "center": [x, y], "radius": rad}`` per circle.
+
+    Raises
+    ------
+    ValueError
+        When a circle cannot be placed in ``attempts`` draws, or the plan is a point.
+    """
+    pts = np.asarray(path, dtype=float)[:, :2]
+    seg = np.diff(pts, axis=0)
+    lengths = np.linalg.norm(seg, axis=1)
+    cum = np.concatenate([[0.0], np.cumsum(lengths)])
+    total = float(cum[-1])
+    if total <= 0.0:
+        raise ValueError("the plan has no length to place obstacles on")
+    start, goal = tuple(pts[0]), tuple(pts[-1])
+    count = round(P.draw_number(cfg["count"], rng))
+    r, margin, gap = spec.robot_radius, float(cfg["margin"]), float(cfg["gap"])
+    placed: list[dict[str, Any]] = []
+    for k in range(count):
+        rad = P.draw_number(cfg["radius"], rng)
+        for _ in range(int(cfg["attempts"])):
+            s = float(rng.uniform(0.0, total))
+            offset = P.draw_number(cfg["offset"], rng)
+            i = min(int(np.searchsorted(cum, s, side="right")) - 1, len(lengths) - 1)
+            if lengths[i] <= 0.0:
+                continue
+            u = seg[i] / lengths[i]
+            c = pts[i] + (s - cum[i]) * u + offset * np.array([-u[1], u[0]])
+            cc = (float(c[0]), float(c[1]))
+            if (
+                math.dist(cc, start) > rad + r + margin
+                and math.dist(cc, goal) > rad + r + margin
+                and all(math.dist(cc, o["center"]) > rad + o["radius"] + gap for o in placed)
+                and static.is_valid(cc, rad + gap)
+            ):
+                placed.append({"id": f"on-plan-{k}", "center": list(cc), "radius": rad})
+                break
+        else:
+            raise ValueError(
+                f"could not place obstacle {k} (radius {rad:g} m) on the plan "
+                f"in {cfg['attempts']} attempts"
+            )
+    return placed
 
 
 def moving_count(unplanned: object, spec: MapSpec) -> dict[str, int]:

@@ -24,14 +24,15 @@ from navstack.experiments.kinds.base import (
     moving_count,
     moving_reason,
     place_field,
+    place_on_plan,
     place_unplanned,
     placed_motion,
     planner_fingerprint,
 )
 from navstack.experiments.params import Where
 from navstack.experiments.seeding import TrialSeeds
-from navstack.mission import run_mission
-from navstack.planning import PlannerConfig, load_preset
+from navstack.mission import plan_map, run_mission
+from navstack.planning import PlannerConfig, PlanStatus, load_preset
 from navstack.registry import unknown_name_message
 from navstack.robots.registry import get_robot
 from navstack.robots.unicycle.assumptions import UnicycleAssumptions
@@ -248,6 +249,8 @@ def _sample_unicycle(
         out["unplanned"] = "map"
     elif unplanned == "none":
         out["unplanned"] = []
+    elif isinstance(unplanned, Mapping) and unplanned.get("placement") == "on_plan":
+        out.update(_on_plan(unplanned, context, spec, static, start, heading, goal, rng))
     else:
         out["unplanned"] = place_unplanned(unplanned, spec, static, start, goal, rng)
     out.update(moving_count(out["unplanned"], spec))
@@ -255,6 +258,45 @@ def _sample_unicycle(
         out["field"] = field
     out.update(realised_faults(params, rng))  # drawn last: the other draws stay the same
     return out
+
+
+def _on_plan(
+    cfg: Mapping[str, Any],
+    context: UnicycleContext,
+    spec: MapSpec,
+    static: World,
+    start: tuple[float, ...],
+    heading: float,
+    goal: tuple[float, ...],
+    rng: np.random.Generator,
+) -> dict[str, Any]:
+    """Unplanned circles on the trial's own plan: the plan is made here over the static map
+    with a seed drawn from the sample generator (``plan_seed``, which the run then plans
+    with, so it flies the same plan) and the circles placed on it (:func:`place_on_plan`)."""
+    if context.planner is None:
+        raise ValueError("unplanned placement on_plan needs a planner (not 'none')")
+    plan_seed = int(rng.integers(0, 2**31 - 1))
+    trial = replace(spec, start=tuple(start), start_heading=heading, goal=tuple(goal))
+    plan = plan_map(trial, context.planner, seed=plan_seed)
+    if plan.status is not PlanStatus.EXACT or plan.path is None:
+        raise ValueError(f"no exact plan to place obstacles on (plan status {plan.status.value})")
+    placed = place_on_plan(cfg, spec, static, np.asarray(plan.path), rng)
+    return {"unplanned": placed, "plan_seed": plan_seed}
+
+
+def unplanned_met(realised: Mapping[str, Any], spec: MapSpec, mission: Any) -> dict[str, int]:
+    """``unplanned_met`` (static unplanned circles the robot came within ``r + 0.5`` m of,
+    :func:`~navstack.reproduce.derived.obstacles_met`) and ``unplanned_count``; empty when the
+    trial has moving obstacles, none, or no run."""
+    from navstack.reproduce.derived import obstacles_met
+
+    circles = [o for o in spec.unplanned if isinstance(o, Circle)]
+    if not circles or mission.sim is None or spec.motion or realised.get("moving"):
+        return {}
+    centers = np.array([c.center for c in circles], dtype=float)
+    radii = np.array([c.radius for c in circles], dtype=float)
+    met = obstacles_met(mission.sim.state[:, :2], centers, radii, spec.robot_radius)
+    return {"unplanned_met": met, "unplanned_count": len(circles)}
 
 
 def trial_map(realised: Mapping[str, Any], spec: MapSpec) -> MapSpec:
@@ -302,7 +344,8 @@ def _run_unicycle(
         run,
         context.planner,
         use_planner=context.planner is not None,
-        planner_seed=seeds.planner,
+        # an on_plan placement planned with its own seed: fly that plan
+        planner_seed=int(realised.get("plan_seed", seeds.planner)),
         sequencer=SequencerConfig(
             follow=realised.get("follow", "waypoints"),
             acceptance_radius=float(realised["acceptance_radius"]),
@@ -310,7 +353,7 @@ def _run_unicycle(
         replan=ReplanConfig(enabled=bool(realised.get("replan", False))),
         extend_duration=bool(realised["extend_duration"]),
     )
-    return {**mission.metrics(), "layer": run.layer}
+    return {**mission.metrics(), "layer": run.layer, **unplanned_met(realised, spec, mission)}
 
 
 def _unicycle_assumptions(realised: Mapping[str, Any]) -> str:
