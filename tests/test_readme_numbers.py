@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from navstack.experiments.stats import wilson_interval
+
 ROOT = Path(__file__).resolve().parents[1]
 REPORTS = ROOT / "experiments" / "montecarlo" / "reports"
 README = "README.md"
@@ -41,7 +43,8 @@ def tables(path: Path) -> list[Row]:
 
 def matches(text: str, want: str) -> bool:
     """A cell is ``want``, or starts with it and a space (``moving_field ⚠ outside ...``), or
-    with it when ``want`` ends in a comma (a fault label ``dropout=5,`` of several switches)."""
+    with it when ``want`` ends in a comma or a colon (a fault label ``dropout=5,`` of several
+    switches, an assumptions cell ``⚠ OUTSIDE: ...``)."""
     return (
         text == want
         or text.startswith(want + " ")
@@ -85,6 +88,11 @@ def same(text: str) -> str:
 def percent(text: str) -> str:
     """The rate of a cell, ``98.8 %``."""
     return f"{number(text):.1f} %"
+
+
+def none_of(trials: str) -> str:
+    """The Wilson 95 % upper bound of 0 violations in ``trials``, ``14.9 %``."""
+    return f"{100 * wilson_interval(0, int(trials))[1]:.1f} %"
 
 
 def upper(text: str) -> str:
@@ -150,6 +158,9 @@ RATE = "violation rate (Wilson 95 %)"
 FWORST = "worst min clearance − r (m)"
 TICK = "compute per tick (µs)"
 BT_ROW = ({"spec": "bug_trap_1000"},)
+STRESS = "bug_trap_stress/report.md"
+STRESS_IN = ({"spec": "bug_trap_stress", "assumptions": "within"},)
+STRESS_OUT = ({"spec": "bug_trap_stress", "assumptions": "⚠ OUTSIDE:"},)
 QUAD_CELLS = (
     ("compare_quad", "fig6_3"),
     ("compare_quad", "fig6_7"),
@@ -171,6 +182,57 @@ CHECKS = (
     Check(README, "r = {}) and", BT, BT_ROW, WORST, one(cm)),
     Check(README, "**{} reached the goal**", BT, BT_ROW, SUCCESS, one(same)),
     Check(README, "the median trial switches {})", BT, BT_ROW, "switches, median [IQR]", one(iqr)),
+    # the stress study
+    Check(
+        README,
+        "all {} trials within the assumptions met all four",
+        STRESS,
+        STRESS_IN,
+        "trials",
+        one(same),
+    ),
+    Check(
+        README,
+        "met all four and switched {} times at the median",
+        STRESS,
+        STRESS_IN,
+        "switches, median [IQR]",
+        one(lambda c: c.split()[0]),
+    ),
+    Check(
+        README,
+        "with **0 violations** (Wilson 95 % upper bound {})",
+        STRESS,
+        STRESS_IN,
+        "trials",
+        one(none_of),
+    ),
+    Check(README, "α = 0.3, {} of 18 entered", STRESS, STRESS_OUT, "violations", one(same)),
+    Check(
+        README,
+        "(worst {}) and none reached",
+        STRESS,
+        STRESS_OUT,
+        WORST,
+        one(lambda c: f"{number(c):+.4f} m".replace("-", "−")),
+    ),
+    Check(MC_README, "**0 violations in {} trials**", STRESS, STRESS_IN, "trials", one(same)),
+    Check(
+        MC_README,
+        "7 of 18 entered the avoidance region ({},",
+        STRESS,
+        ({"fault": "disturbance=10,"},),
+        RATE,
+        one(same),
+    ),
+    Check(
+        MC_README,
+        "worst min clearance − r {}, all 22",
+        STRESS,
+        STRESS_IN,
+        WORST,
+        one(lambda c: f"{number(c):+.4f} m"),
+    ),
     # the comparison headline
     Check(
         README,
