@@ -56,6 +56,37 @@ def omega_reversals_per_s(t: NDArray[np.float64], omega: NDArray[np.float64], dt
     return reversals / (float(t[-1]) + dt)
 
 
+def omega_rate_ratio(omega: NDArray[np.float64], zeta: NDArray[Any], dt: float) -> float:
+    """How much faster ω changes in avoidance than in tracking.
+
+    The 90th percentile of ``|ω[k+1] - ω[k]| / dt`` over tick pairs within avoidance
+    (ζ = 1 at both ticks) divided by the same over tracking (ζ = 0 at both).
+
+    Parameters
+    ----------
+    omega : ndarray, shape (n,)
+        Angular velocity command, rad/s.
+    zeta : ndarray, shape (n,)
+        Switch signal per tick.
+    dt : float
+        Tick period, s.
+
+    Returns
+    -------
+    float
+        The ratio (NaN when either mode has no tick pair, inf when tracking's is 0).
+    """
+    if omega.size < 2:
+        return math.nan
+    rate = np.abs(np.diff(omega)) / dt
+    avoid = rate[(zeta[1:] == 1) & (zeta[:-1] == 1)]
+    track = rate[(zeta[1:] == 0) & (zeta[:-1] == 0)]
+    if avoid.size == 0 or track.size == 0:
+        return math.nan
+    a, t = float(np.percentile(avoid, 90)), float(np.percentile(track, 90))
+    return a / t if t > 0 else math.inf
+
+
 def fraction_at(values: NDArray[np.float64], level: float) -> float:
     """Fraction of ticks with ``values >= level - CUTOFF_TOLERANCE`` (NaN for no ticks)."""
     if values.size == 0:
@@ -169,7 +200,9 @@ def derived_metrics(result: Any) -> dict[str, Any]:
     Returns
     -------
     dict
-        ``mean_speed`` (m/s), ``omega_reversals_per_s``, ``v_at_cutoff_fraction`` (unicycle);
+        ``mean_speed`` (m/s), ``omega_reversals_per_s``, ``v_at_cutoff_fraction``,
+        ``low_omega_fraction`` (ticks with ``|ω| < OMEGA_VISIBLE``), ``omega_rate_ratio``
+        (unicycle);
         ``tracking_error_rms_settled``, ``tracking_error_max_settled`` (m), ``settled_at`` (s)
         (a quad following a moving target); ``lyapunov_rise_max_tracking``,
         ``lyapunov_rise_max_avoidance`` (m²) and ``lyapunov_rising_ticks_*`` (both robots).
@@ -185,6 +218,9 @@ def derived_metrics(result: Any) -> dict[str, Any]:
         out["mean_speed"] = float(np.mean(command[:, 0]))
         out["omega_reversals_per_s"] = omega_reversals_per_s(t, command[:, 1], result.dt)
         out["v_at_cutoff_fraction"] = fraction_at(command[:, 0], SensorNoiseGains().v_max)
+        out["low_omega_fraction"] = float(np.mean(np.abs(command[:, 1]) < OMEGA_VISIBLE))
+        zeta = getattr(result, "zeta", np.zeros(t.size))
+        out["omega_rate_ratio"] = omega_rate_ratio(command[:, 1], zeta, result.dt)
     if getattr(result, "moving", False):
         err = np.linalg.norm(result.position - result.reference, axis=1)
         rms, worst, at = settled_rms(t, err)

@@ -3,7 +3,7 @@
 Layout of ``out/<experiment>/``: ``report.md`` (what was run, the metrics table, each
 guarantee as a number with holds/FAILS, each thesis result with its quote and holds / not
 reproduced and the reason, the conditions found by the sweep, the figures), ``claims.json``,
-``metrics.csv``, ``sweep.csv`` and ``sweep.png`` when the spec sweeps a setting, a
+``metrics.csv``, ``sweep_<setting>.csv`` and ``.png`` for every setting the spec sweeps, a
 ``runs.png`` overview for multi-run unicycle experiments, and one sub-folder per run with that
 run's own outputs (figures, ticks, metrics).
 """
@@ -19,7 +19,13 @@ from pathlib import Path
 from typing import Any
 
 from navstack.outputs import json_ready
-from navstack.reproduce.runner import ClaimResult, ConditionResult, ExperimentResult, RunOutcome
+from navstack.reproduce.runner import (
+    ClaimResult,
+    ConditionResult,
+    ExperimentResult,
+    RunOutcome,
+    SweepResult,
+)
 from navstack.world.mapfile import load_map
 
 TABLE_COLUMNS = (
@@ -122,8 +128,8 @@ def write_experiment(out: Path, result: ExperimentResult, *, figures: bool = Tru
         for label, run in result.runs.items():
             w.writerow([label, *(run.metrics.get(c, "") for c in columns)])
     written.append(p)
-    if result.sweep is not None:
-        written += _write_sweep(out, result, figures)
+    for sweep in result.sweeps:
+        written += _write_sweep(out, result, sweep, figures)
     p = out / "claims.json"
     conditions = {id(c.claim): c for c in result.conditions}
     doc = {
@@ -174,14 +180,19 @@ SETTING_UNITS = {"target_speed": "m/s", "disturbance": "m/s, rad/s", "sensor_noi
 """Units of the settings a sweep may vary, for the figure's axis."""
 
 
-def _write_sweep(out: Path, result: ExperimentResult, figures: bool) -> list[Path]:
-    """``sweep.csv`` (one row per swept value and run) and ``sweep.png`` (the metrics the
-    conditions compare, against the swept value)."""
-    sweep = result.sweep
-    assert sweep is not None
-    metrics = list(dict.fromkeys(c.claim.metric for c in result.conditions))
+def _sweep_stem(sweep: SweepResult) -> str:
+    return f"sweep_{slug(sweep.sweep.setting)}"
+
+
+def _write_sweep(
+    out: Path, result: ExperimentResult, sweep: SweepResult, figures: bool
+) -> list[Path]:
+    """``sweep_<setting>.csv`` (one row per swept value and run) and ``sweep_<setting>.png``
+    (the metrics its conditions compare, against the swept value)."""
+    mine = [c for c in result.conditions if c.setting == sweep.sweep.setting]
+    metrics = list(dict.fromkeys(c.claim.metric for c in mine))
     columns = list(dict.fromkeys([*metrics, "status", "min_clearance_minus_r", "switches"]))
-    p = out / "sweep.csv"
+    p = out / f"{_sweep_stem(sweep)}.csv"
     with p.open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow([sweep.sweep.setting, "run", *columns])
@@ -193,7 +204,7 @@ def _write_sweep(out: Path, result: ExperimentResult, figures: bool) -> list[Pat
         from navstack.viz.sweep import sweep_figure
 
         panels = {m: {label: sweep.series(label, m) for label in sweep.metrics} for m in metrics}
-        thresholds = {c.claim.metric: c.crossing or c.threshold for c in result.conditions}
+        thresholds = {c.claim.metric: c.crossing or c.threshold for c in mine}
         fig = sweep_figure(
             sweep.sweep.setting,
             sweep.sweep.values,
@@ -201,16 +212,15 @@ def _write_sweep(out: Path, result: ExperimentResult, figures: bool) -> list[Pat
             thresholds,
             unit=SETTING_UNITS.get(sweep.sweep.setting, ""),
         )
-        p = out / "sweep.png"
+        p = out / f"{_sweep_stem(sweep)}.png"
         fig.savefig(p, dpi=120, bbox_inches="tight")
         files.append(p)
     return files
 
 
-def _sweep_safety(result: ExperimentResult) -> str:
+def _sweep_safety(sweep: SweepResult) -> str:
     """How the swept runs ended and their worst clearance, in one sentence."""
-    assert result.sweep is not None
-    rows = [m for ms in result.sweep.metrics.values() for m in ms]
+    rows = [m for ms in sweep.metrics.values() for m in ms]
     statuses: dict[str, int] = {}
     for m in rows:
         statuses[str(m.get("status"))] = statuses.get(str(m.get("status")), 0) + 1
@@ -272,7 +282,8 @@ def _markdown(
                 lines.append(f"  - why not: {c.claim.reason}")
             cond = conditions.get(id(c.claim))
             if cond is not None:
-                lines.append(f"  - condition: {cond.text()} (`sweep.csv`, `sweep.png`)")
+                stem = f"sweep_{slug(cond.setting)}"
+                lines.append(f"  - condition: {cond.text()} (`{stem}.csv`, `{stem}.png`)")
     lines += ["", "## Runs", "", "| run | " + " | ".join(columns) + " |"]
     lines.append("|---" * (len(columns) + 1) + "|")
     for label, run in result.runs.items():
@@ -282,24 +293,26 @@ def _markdown(
     for label, run in result.runs.items():
         s = ", ".join(f"{k} = {v}" for k, v in run.settings.items()) or "defaults"
         lines.append(f"- {label}: {s}")
-    if result.sweep is not None:
-        sw = result.sweep.sweep
+    for sweep in result.sweeps:
+        sw = sweep.sweep
         lines += [
             "",
-            "## Sweep",
+            f"## Sweep of {sw.setting}",
             "",
             f"{', '.join(sw.runs)} re-run at {len(sw.values)} values of `{sw.setting}` "
             f"from {sw.values[0]:g} to {sw.values[-1]:g}"
             + (f": {sw.why.strip()}" if sw.why else "")
-            + ". Every value's metrics are in `sweep.csv`.",
+            + f". Every value's metrics are in `{_sweep_stem(sweep)}.csv`.",
             "",
-            _sweep_safety(result),
+            _sweep_safety(sweep),
         ]
     lines += ["", "## Figures", ""]
     if (out / "runs.png").exists():
         lines += ["![all runs](runs.png)", ""]
-    if (out / "sweep.png").exists():
-        lines += ["![sweep](sweep.png)", ""]
+    for sweep in result.sweeps:
+        stem = _sweep_stem(sweep)
+        if (out / f"{stem}.png").exists():
+            lines += [f"![sweep of {sweep.sweep.setting}]({stem}.png)", ""]
     for label, files in run_files.items():
         for f in files:
             if f.suffix == ".png":

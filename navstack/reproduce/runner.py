@@ -65,7 +65,8 @@ class ClaimResult:
         if c.than is not None:
             left = f"{_fmt(self.values.get(c.run, math.nan))} ({c.run})"
             right = f"{_fmt(self.values.get(c.than, math.nan))} ({c.than})"
-            return f"{c.metric} = {left} {c.op} {right}: {self.verdict}"
+            tol = f" within {100 * c.rel_tol:g} %" if c.rel_tol is not None else ""
+            return f"{c.metric} = {left} {c.op} {right}{tol}: {self.verdict}"
         parts = [f"{_fmt(v)} ({label})" for label, v in self.values.items()]
         bound = c.value if isinstance(c.value, str) else f"{c.value:g}"
         return f"{c.metric} = {', '.join(parts)} {c.op} {bound}: {self.verdict}"
@@ -144,7 +145,7 @@ class ExperimentResult:
     runs: dict[str, RunOutcome]
     claims: tuple[ClaimResult, ...]
     thesis: tuple[ClaimResult, ...] = ()
-    sweep: SweepResult | None = None
+    sweeps: tuple[SweepResult, ...] = ()
     conditions: tuple[ConditionResult, ...] = ()
 
     @property
@@ -332,12 +333,16 @@ _OPS: dict[str, Callable[[Any, Any], bool]] = {
 }
 
 
+def _numeric(x: Any) -> bool:
+    """Whether ``x`` is a number (not a bool) that is not NaN."""
+    return isinstance(x, int | float) and not isinstance(x, bool) and not math.isnan(x)
+
+
 def _compare(op: str, v: Any, bound: Any) -> bool:
     """``v op bound``; names compare as text, numbers never hold with a NaN or a missing one."""
     if isinstance(bound, str):
         return bool(_OPS[op](str(v), bound))
-    ok = all(isinstance(x, int | float) and not isinstance(x, bool) for x in (v, bound))
-    return ok and not (math.isnan(v) or math.isnan(bound)) and bool(_OPS[op](v, bound))
+    return _numeric(v) and _numeric(bound) and bool(_OPS[op](v, bound))
 
 
 def check_claim(claim: Claim, runs: dict[str, RunOutcome]) -> ClaimResult:
@@ -346,6 +351,9 @@ def check_claim(claim: Claim, runs: dict[str, RunOutcome]) -> ClaimResult:
         v = runs[claim.run].metrics.get(claim.metric, math.nan)
         w = runs[claim.than].metrics.get(claim.metric, math.nan)
         values = {claim.run: v, claim.than: w}
+        if claim.rel_tol is not None:
+            ok = _numeric(v) and _numeric(w) and abs(v - w) <= claim.rel_tol * abs(w)
+            return ClaimResult(claim=claim, values=values, holds=ok)
         return ClaimResult(claim=claim, values=values, holds=_compare(claim.op, v, w))
     labels = list(runs) if claim.run == "all" else [claim.run]
     values = {}
@@ -358,12 +366,9 @@ def check_claim(claim: Claim, runs: dict[str, RunOutcome]) -> ClaimResult:
 
 
 def run_sweep(
-    spec: ExperimentSpec, *, on_value: Callable[[float], None] | None = None
-) -> SweepResult | None:
-    """Re-run the sweep's runs at every swept value (``None`` when the spec has no sweep)."""
-    if spec.sweep is None:
-        return None
-    sweep = spec.sweep
+    spec: ExperimentSpec, sweep: SweepDef, *, on_value: Callable[[float], None] | None = None
+) -> SweepResult:
+    """Re-run the sweep's runs at every swept value."""
     kind = EXPERIMENT_KINDS.get(spec.kind)
     by_label = {r.label: r for r in spec.runs}
     metrics: dict[str, list[dict[str, Any]]] = {label: [] for label in sweep.runs}
@@ -415,7 +420,7 @@ def run_experiment(
     spec: ExperimentSpec, *, on_run: Callable[[RunOutcome], None] | None = None
 ) -> ExperimentResult:
     """Run every run of ``spec`` (in order), check its guarantees and thesis results, and run
-    its sweep (if any) for the thesis results marked ``condition``.
+    its sweeps for the thesis results with a ``condition``.
 
     Parameters
     ----------
@@ -433,10 +438,15 @@ def run_experiment(
             on_run(outcome)
     claims = tuple(check_claim(c, runs) for c in spec.claims)
     thesis = tuple(check_claim(c, runs) for c in spec.thesis)
-    sweep = run_sweep(spec)
-    conditions: tuple[ConditionResult, ...] = ()
-    if sweep is not None:
-        conditions = tuple(check_condition(c, sweep) for c in spec.thesis if c.condition)
+    sweeps = {sw.setting: run_sweep(spec, sw) for sw in spec.sweeps}
+    conditions = tuple(
+        check_condition(c, sweeps[c.condition]) for c in spec.thesis if c.condition is not None
+    )
     return ExperimentResult(
-        spec=spec, runs=runs, claims=claims, thesis=thesis, sweep=sweep, conditions=conditions
+        spec=spec,
+        runs=runs,
+        claims=claims,
+        thesis=thesis,
+        sweeps=tuple(sweeps.values()),
+        conditions=conditions,
     )

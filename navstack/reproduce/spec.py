@@ -17,9 +17,9 @@ Format (paths relative to the spec file)::
     thesis:                           # the thesis's stated results: reported, never fail it
       - {quote: "the saturation law reaches the goal faster", run: saturation,
          metric: time_to_goal, op: "<", than: sensor_noise,
-         reason: why it is not reproduced (shown when it is not), condition: true}
-    sweep:                            # where a not-reproduced thesis result does hold
-      {setting: target_speed, from: 0.0, to: 0.8, step: 0.02, runs: [saturation, sensor_noise]}
+         reason: why it is not reproduced (shown when it is not), condition: target_speed}
+    sweeps:                           # where a not-reproduced thesis result does hold
+      - {setting: target_speed, from: 0.0, to: 0.8, step: 0.02, runs: [saturation, sensor_noise]}
 
 Claims of three kinds, kept apart in the report and the summary line:
 
@@ -28,12 +28,13 @@ Claims of three kinds, kept apart in the report and the summary line:
 - **thesis results** (``thesis``): a comparison or observation the thesis states for the
   figure, with its ``quote``; the outcome is "holds" or "not reproduced" with the ``reason``.
   A not-reproduced thesis result does not fail the run.
-- **conditions**: a thesis result with ``condition: true`` is also evaluated at every value
-  of the spec's ``sweep`` (one setting varied over a range, the listed runs re-run at each
-  value); the report says from which value on it holds.
+- **conditions**: a thesis result with ``condition: SETTING`` is also evaluated at every value
+  of the spec's sweep of that setting (``sweeps``: each one setting varied over a range, the
+  listed runs re-run at each value); the report says from which value on it holds.
 
 A claim compares a run's metric with a number or name (``value``) or with the same metric of
-another run (``than``).
+another run (``than``; with ``op: "=="`` and ``rel_tol`` the two may differ by that fraction
+of the second).
 
 Every problem is a :class:`~navstack.errors.ConfigError` with one line naming the file, the
 field and what was expected (with a "did you mean" for unknown keys).
@@ -83,10 +84,10 @@ _TOP = (
     "runs",
     "claims",
     "thesis",
-    "sweep",
+    "sweeps",
     "notes",
 )
-_CLAIM = ("run", "metric", "op", "value", "than", "why")
+_CLAIM = ("run", "metric", "op", "value", "than", "rel_tol", "why")
 _THESIS = (*_CLAIM, "quote", "reason", "condition")
 _SWEEP = ("setting", "from", "to", "step", "runs", "why")
 MAX_SWEEP_VALUES = 201
@@ -131,8 +132,10 @@ class Claim:
         The thesis's words (thesis results).
     reason : str
         Why the package does not reproduce it, shown when it does not hold (thesis results).
-    condition : bool
-        Whether the spec's sweep evaluates it at every swept value (thesis results).
+    condition : str or None
+        The swept setting whose sweep evaluates it at every swept value (thesis results).
+    rel_tol : float or None
+        With ``than`` and ``==``: the largest allowed ``|a - b| / |b|``.
     """
 
     run: str
@@ -144,7 +147,8 @@ class Claim:
     than: str | None = None
     quote: str = ""
     reason: str = ""
-    condition: bool = False
+    condition: str | None = None
+    rel_tol: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -187,8 +191,8 @@ class ExperimentSpec:
         The package's guarantees.
     thesis : tuple of Claim
         The thesis's stated results (``kind == "thesis"``).
-    sweep : SweepDef or None
-        The sweep that evaluates the thesis results marked ``condition``.
+    sweeps : tuple of SweepDef
+        The sweeps that evaluate the thesis results with a ``condition`` (one per setting).
     notes : str
         Free text for the report.
     source : Path
@@ -205,7 +209,7 @@ class ExperimentSpec:
     notes: str
     source: Path
     thesis: tuple[Claim, ...] = ()
-    sweep: SweepDef | None = None
+    sweeps: tuple[SweepDef, ...] = ()
 
 
 def _short(text: str, limit: int = 60) -> str:
@@ -305,17 +309,31 @@ def parse_experiment(data: object, source: Path) -> ExperimentSpec:
     labels = [r.label for r in runs]
     claims = _claims(top.get("claims", []), GUARANTEE, labels, source, "claims")
     thesis = _claims(top.get("thesis", []), THESIS, labels, source, "thesis")
-    sweep = None
-    if top.get("sweep") is not None:
-        sweep = _sweep(top["sweep"], kind, labels, source)
-        for i, c in enumerate(thesis):
-            used = [c.run] + ([c.than] if c.than else [])
-            if c.condition and not set(used) <= set(sweep.runs):
-                raise _fail(
-                    source, f"thesis[{i}].condition", f"the sweep does not re-run {', '.join(used)}"
-                )
-    elif any(c.condition for c in thesis):
-        raise _fail(source, "thesis", "a result with condition: true needs a 'sweep'")
+    sweeps_data = top.get("sweeps", []) or []
+    if not isinstance(sweeps_data, list):
+        raise _fail(source, "sweeps", "expected a list of sweeps")
+    sweeps: list[SweepDef] = []
+    for i, item in enumerate(sweeps_data):
+        sw = _sweep(item, kind, labels, source, f"sweeps[{i}]")
+        if any(o.setting == sw.setting for o in sweeps):
+            raise _fail(source, f"sweeps[{i}].setting", f"{sw.setting!r} is swept twice")
+        sweeps.append(sw)
+    by_setting = {sw.setting: sw for sw in sweeps}
+    for i, c in enumerate(thesis):
+        if c.condition is None:
+            continue
+        if c.condition not in by_setting:
+            known = ", ".join(by_setting) or "none"
+            raise _fail(
+                source, f"thesis[{i}].condition", f"no sweep of {c.condition!r}; sweeps: {known}"
+            )
+        used = [c.run] + ([c.than] if c.than else [])
+        if not set(used) <= set(by_setting[c.condition].runs):
+            raise _fail(
+                source,
+                f"thesis[{i}].condition",
+                f"the {c.condition} sweep does not re-run {', '.join(used)}",
+            )
     return ExperimentSpec(
         name=str(top.get("name", source.stem)),
         figure=str(top.get("figure", "")),
@@ -327,7 +345,7 @@ def parse_experiment(data: object, source: Path) -> ExperimentSpec:
         notes=str(top.get("notes", "")),
         source=source,
         thesis=thesis,
-        sweep=sweep,
+        sweeps=tuple(sweeps),
     )
 
 
@@ -367,9 +385,17 @@ def _claims(
             raise _fail(source, f"{where}.value", f"expected a number or a name, got {value!r}")
         if isinstance(value, str) and c["op"] not in ("==", "!="):
             raise _fail(source, f"{where}.op", "a name can only be compared with == or !=")
-        condition = c.get("condition", False)
-        if not isinstance(condition, bool):
-            raise _fail(source, f"{where}.condition", f"expected true or false, got {condition!r}")
+        condition = c.get("condition")
+        if condition is not None and not (isinstance(condition, str) and condition):
+            raise _fail(
+                source, f"{where}.condition", f"expected a swept setting's name, got {condition!r}"
+            )
+        rel_tol = c.get("rel_tol")
+        if rel_tol is not None:
+            if not (_finite_number(rel_tol) and rel_tol >= 0):
+                raise _fail(source, f"{where}.rel_tol", f"expected a number >= 0, got {rel_tol!r}")
+            if "than" not in c or c["op"] != "==":
+                raise _fail(source, f"{where}.rel_tol", "needs 'than' and op '=='")
         out.append(
             Claim(
                 run=str(c["run"]),
@@ -382,43 +408,46 @@ def _claims(
                 quote=" ".join(str(c.get("quote", "")).split()),
                 reason=" ".join(str(c.get("reason", "")).split()),
                 condition=condition,
+                rel_tol=None if rel_tol is None else float(rel_tol),
             )
         )
     return tuple(out)
 
 
-def _sweep(data: object, kind: str, labels: list[str], source: Path) -> SweepDef:
-    """The spec's ``sweep``: ``setting`` from ``from`` to ``to`` (inclusive) by ``step``."""
-    d = _mapping(data, source, "sweep")
-    _keys(d, _SWEEP, source, "sweep")
+def _sweep(data: object, kind: str, labels: list[str], source: Path, where: str) -> SweepDef:
+    """One sweep: ``setting`` from ``from`` to ``to`` (inclusive) by ``step``."""
+    d = _mapping(data, source, where)
+    _keys(d, _SWEEP, source, where)
     for key in ("setting", "from", "to", "step", "runs"):
         if key not in d:
-            raise _fail(source, "sweep", f"missing key {key!r}")
+            raise _fail(source, where, f"missing key {key!r}")
     setting = d["setting"]
     if setting not in KIND_SETTINGS[kind]:
         raise _fail(
             source,
-            "sweep.setting",
+            f"{where}.setting",
             f"{kind} runs have no setting {_short(repr(setting))}; "
             f"known: {', '.join(KIND_SETTINGS[kind])}",
         )
     for key in ("from", "to", "step"):
         if not _finite_number(d[key]):
-            raise _fail(source, f"sweep.{key}", f"expected a number, got {_short(repr(d[key]))}")
+            raise _fail(source, f"{where}.{key}", f"expected a number, got {_short(repr(d[key]))}")
     lo, hi, step = float(d["from"]), float(d["to"]), float(d["step"])
     if step <= 0 or hi < lo:
         raise _fail(
-            source, "sweep", f"expected from <= to and step > 0, got {lo:g}, {hi:g}, {step:g}"
+            source, where, f"expected from <= to and step > 0, got {lo:g}, {hi:g}, {step:g}"
         )
     n = math.floor((hi - lo) / step + 1e-9) + 1
     if n > MAX_SWEEP_VALUES:
-        raise _fail(source, "sweep", f"{n} values; at most {MAX_SWEEP_VALUES}")
+        raise _fail(source, where, f"{n} values; at most {MAX_SWEEP_VALUES}")
     runs = d["runs"]
     if not isinstance(runs, list) or not runs or not all(isinstance(r, str) for r in runs):
-        raise _fail(source, "sweep.runs", "expected a list of run labels")
+        raise _fail(source, f"{where}.runs", "expected a list of run labels")
     for r in runs:
         if r not in labels:
-            raise _fail(source, "sweep.runs", f"no run labelled {r!r}; runs: {', '.join(labels)}")
+            raise _fail(
+                source, f"{where}.runs", f"no run labelled {r!r}; runs: {', '.join(labels)}"
+            )
     values = tuple(round(lo + i * step, 12) for i in range(n))
     why = " ".join(str(d.get("why", "")).split())
     return SweepDef(setting=setting, values=values, runs=tuple(runs), why=why)

@@ -5,11 +5,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from navstack.reproduce.derived import (
     fraction_at,
     lyapunov_rises,
     obstacles_met,
+    omega_rate_ratio,
     omega_reversals_per_s,
     settled_rms,
 )
@@ -56,3 +58,11 @@ def test_obstacles_met_counts_circles_passed_within_the_band() -> None:
     assert obstacles_met(path, centers, radii, 0.35) == 1
     assert obstacles_met(path, centers, radii, 0.35, band=2.1) == 2
     assert obstacles_met(path, np.zeros((0, 2)), np.zeros(0), 0.35) == 0
+
+
+def test_omega_rate_ratio_compares_avoidance_with_tracking() -> None:
+    omega = np.array([0.0, 0.1, 0.2, 0.3, 1.3, 0.3, 1.3, 1.4])
+    zeta = np.array([0, 0, 0, 0, 1, 1, 1, 0])
+    # tracking steps 0.1 rad/tick, avoidance steps 1.0: ten times faster
+    assert omega_rate_ratio(omega, zeta, 0.1) == pytest.approx(10.0)
+    assert math.isnan(omega_rate_ratio(omega[:4], zeta[:4], 0.1))  # no avoidance pair

@@ -88,23 +88,58 @@ def _spec(**overrides: object) -> dict[str, object]:
                         "op": "<",
                         "value": 1,
                         "quote": "q",
+                        "condition": "target_speed",
+                    }
+                ]
+            },
+            r"thesis\[0\].condition: no sweep of 'target_speed'; sweeps: none",
+        ),
+        (
+            {
+                "thesis": [
+                    {
+                        "run": "a",
+                        "metric": "m",
+                        "op": "<",
+                        "value": 1,
+                        "quote": "q",
                         "condition": True,
                     }
                 ]
             },
-            "a result with condition: true needs a 'sweep'",
+            r"thesis\[0\].condition: expected a swept setting's name, got True",
         ),
         (
-            {"sweep": {"setting": "speed", "from": 0, "to": 1, "step": 0.5, "runs": ["a"]}},
-            "sweep.setting: unicycle runs have no setting 'speed'",
+            {"sweeps": [{"setting": "speed", "from": 0, "to": 1, "step": 0.5, "runs": ["a"]}]},
+            r"sweeps\[0\].setting: unicycle runs have no setting 'speed'",
         ),
         (
-            {"sweep": {"setting": "target_speed", "from": 1, "to": 0, "step": 0.5, "runs": ["a"]}},
+            {
+                "sweeps": [
+                    {"setting": "target_speed", "from": 1, "to": 0, "step": 0.5, "runs": ["a"]}
+                ]
+            },
             "expected from <= to and step > 0",
         ),
         (
-            {"sweep": {"setting": "target_speed", "from": 0, "to": 1, "step": 0.5, "runs": ["z"]}},
-            "sweep.runs: no run labelled 'z'",
+            {
+                "sweeps": [
+                    {"setting": "target_speed", "from": 0, "to": 1, "step": 0.5, "runs": ["z"]}
+                ]
+            },
+            r"sweeps\[0\].runs: no run labelled 'z'",
+        ),
+        (
+            {"sweeps": [{"setting": "seed", "from": 0, "to": 1, "step": 1, "runs": ["a"]}] * 2},
+            r"sweeps\[1\].setting: 'seed' is swept twice",
+        ),
+        (
+            {
+                "thesis": [
+                    {"run": "a", "metric": "m", "op": "<", "value": 1, "quote": "q", "rel_tol": 0.1}
+                ]
+            },
+            r"thesis\[0\].rel_tol: needs 'than' and op '=='",
         ),
     ],
 )
@@ -143,6 +178,10 @@ def test_thesis_results_compare_runs_and_never_fail_the_run() -> None:
     assert guarantee.verdict == "FAILS"
     # a missing metric on either side never holds
     assert not check_claim(replace(faster, metric="nope"), runs).holds
+    # equal within a relative tolerance
+    near = Claim(run="fast", metric="t", op="==", than="slow", rel_tol=0.5, kind="thesis")
+    assert check_claim(near, runs).holds and "within 50 %: holds" in check_claim(near, runs).text()
+    assert not check_claim(replace(near, rel_tol=0.4), runs).holds
 
 
 def test_a_condition_is_where_the_comparison_holds_from_with_its_crossing() -> None:
@@ -150,7 +189,7 @@ def test_a_condition_is_where_the_comparison_holds_from_with_its_crossing() -> N
     a = [{"t": v} for v in (30.0, 25.0, 15.0, 10.0)]
     b = [{"t": 20.0} for _ in range(4)]
     result = SweepResult(sweep=sweep, metrics={"a": a, "b": b})
-    claim = Claim(run="a", metric="t", op="<", than="b", kind="thesis", quote="q", condition=True)
+    claim = Claim(run="a", metric="t", op="<", than="b", kind="thesis", quote="q", condition="s")
     cond = check_condition(claim, result)
     assert cond.holds_at == (False, False, True, True) and cond.threshold == 0.2
     assert cond.crossing == pytest.approx(0.15)  # 25 -> 15 crosses 20 half way
@@ -188,8 +227,18 @@ def test_fig3_1_runs_and_writes_its_report(tmp_path: Path) -> None:
     assert "guarantees hold; thesis results:" in report
     thesis = next(t for t in doc["thesis"] if t["metric"] == "time_to_goal")
     assert thesis["outcome"] == "not reproduced" and thesis["condition"]["threshold"] > 0
-    rows = (tmp_path / "fig3_1" / "sweep.csv").read_text().splitlines()
-    assert spec.sweep is not None and len(rows) == 1 + 2 * len(spec.sweep.values)
+    rows = (tmp_path / "fig3_1" / "sweep_target_speed.csv").read_text().splitlines()
+    (speed,) = [sw for sw in spec.sweeps if sw.setting == "target_speed"]
+    assert len(rows) == 1 + 2 * len(speed.values)
+    # the README quotes the thresholds the sweeps find
+    readme = " ".join((ROOT / "experiments" / "README.md").read_text().split())
+    assert f"holds only from ν_d = {cond.threshold:.2f} m/s on" in readme
+    noise = next(
+        c
+        for c in result.conditions
+        if c.setting == "sensor_noise" and c.claim.metric == "omega_reversals_per_s"
+    )
+    assert noise.threshold is not None and f"from {noise.threshold:g} m on" in readme
 
 
 def test_cli_exit_codes_for_a_failed_claim_and_an_unknown_name(
