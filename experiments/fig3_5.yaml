@@ -25,3 +25,14 @@ claims:
      why: "each unplanned obstacle met on the plan is avoided"}
   - {run: all, metric: min_clearance_minus_r, op: ">=", value: -0.001,
      why: "never inside an avoidance region, unplanned obstacles included"}
+thesis:
+  - quote: >
+      When possible the robot follows directly to each way point and when dynamic obstacles
+      are encountered, the robot finds an efficient path around them
+    why: >
+      the driven path is at most 5 % longer than the plan it follows (Fig 3.6), with the
+      unplanned obstacles met on the way
+    run: rrt + shared control
+    metric: path_over_plan
+    op: "<="
+    value: 1.05

@@ -36,3 +36,19 @@ thesis:
       may rise there; the rise is the number shown, in the ticks counted by
       lyapunov_rising_ticks_avoidance (metrics.csv); in tracking V never rises (a guarantee
       above)
+  - quote: >
+      It is clear that although the robot is reaching maximum acceleration and velocity it
+      always stays out of the avoidance region around the obstacle and reaches the goal
+    why: the largest |u_i| / u_i,max over the run reaches 1 (Fig 6.2's acceleration plots)
+    run: translational
+    metric: peak_acceleration
+    op: ">="
+    value: 0.999
+  - quote: >
+      It is clear that although the robot is reaching maximum acceleration and velocity it
+      always stays out of the avoidance region around the obstacle and reaches the goal
+    why: the largest |v_i| / v_i,max over the run reaches 1 (Fig 6.2's velocity plots)
+    run: translational
+    metric: peak_velocity_ratio
+    op: ">="
+    value: 0.999

@@ -237,8 +237,13 @@ def run_unicycle_experiment(spec: ExperimentSpec, run: RunDef) -> RunOutcome:
 
 
 def _metrics(mission: Any) -> dict[str, Any]:
-    """A mission's metrics and the derived metrics of its run."""
-    return {**mission.metrics(), **derived_metrics(mission.sim)}
+    """A mission's metrics, the derived metrics of its run and, with a plan,
+    ``path_over_plan`` (driven path length over planned length)."""
+    out = {**mission.metrics(), **derived_metrics(mission.sim)}
+    path, plan = out.get("path_length"), out.get("plan_length")
+    if isinstance(path, int | float) and isinstance(plan, int | float) and plan > 0:
+        out["path_over_plan"] = float(path) / float(plan)
+    return out
 
 
 def _unplanned_met(spec: ExperimentSpec, mission: Any) -> dict[str, Any]:
