@@ -9,9 +9,16 @@ r); the rest below come from what the guard's proof and the switch need. Each is
 (``tests/robots/unicycle/test_safety_properties.py``) draw their maps and runs inside them.
 
 1. **Disturbance within α** (thesis (2.15), ``|δ_i| <= α``): ``run.disturbance_bound <= α`` of
-   the law. The guard's bounds are built from the same number
+   the law (0.3, the controller's α of section 3.1, ten times the realised bound δ̄ = 0.03
+   of the thesis's experiments, :data:`~navstack.sim.faults.THESIS_DISTURBANCE_BOUND`). The
+   guard's bounds are built from the same number
    (:func:`~navstack.robots.unicycle.scenario.
-   build_controller`), so the guard assumes exactly what the simulation draws.
+   build_controller`), so the guard assumes exactly what the simulation draws. Measured
+   against it (the Monte Carlo studies state their claim within δ̄ instead): drawn afresh
+   each tick at 0.3 the robot stayed out (``liveness_disturbance*``), but *held* at ±0.3 for
+   the whole run it entered, 3 of 75 trials on the obstacle field (``faults_held_unicycle``,
+   −8.5 mm) and 7 of 18 with circles on the plan (``bug_trap_stress``, −6.2 cm); held at
+   0.03 none did. So this check admits held disturbances the claim does not survive.
    **No lateral slip** (thesis section 2.1, the non-holonomic constraint ``ν_l = 0``; its
    sensor-noise runs of Fig 3.1 draw ``|δ_2| <= 0.03``, which this package realises as a real
    sideways velocity): the physical lateral disturbance δ̄_2 must not exceed
