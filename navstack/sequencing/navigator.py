@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.kernels.jit import kernel
 from navstack.planning.config import PlannerConfig
 from navstack.planning.margins import plan_with_margins
 from navstack.planning.ompl_planner import PlanningError, path_is_valid
@@ -68,6 +69,42 @@ class ReplanConfig:
             v = getattr(self, n)
             if not (math.isfinite(v) and v > 0):
                 raise ConfigError(f"replan {n} must be a positive number, got {v}")
+
+
+@kernel
+def replan_stall(
+    t: float,
+    to_go: float,
+    has_mark: bool,
+    mark_t: float,
+    mark_d: float,
+    progress: float,
+    window: float,
+) -> tuple[bool, bool, float, float]:
+    """The navigator's stall test: no ``progress`` m of improvement of the distance to go in
+    ``window`` s.
+
+    Parameters
+    ----------
+    t : float
+        Time, s.
+    to_go : float
+        Distance still to go, m.
+    has_mark, mark_t, mark_d : bool, float, float
+        The mark (time s, distance m) the window runs from, if any.
+    progress, window : float
+        ``ReplanConfig.stall_progress`` (m) and ``stall_window`` (s).
+
+    Returns
+    -------
+    stalled : bool
+        Whether to replan.
+    has_mark, mark_t, mark_d
+        The new mark (progress starts the window afresh).
+    """
+    if not has_mark or to_go < mark_d - progress:
+        return False, True, t, to_go
+    return t - mark_t >= window, has_mark, mark_t, mark_d
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -213,6 +250,38 @@ class Navigator:
         return self._source(t, position)
 
     @property
+    def source(self) -> PathFollower | WaypointSequencer:
+        """The current plan's goal source."""
+        return self._source
+
+    @property
+    def pending(self) -> bool:
+        """Whether the memory grew since the last check against the plan."""
+        return self._dirty
+
+    @property
+    def index_offset(self) -> int:
+        """Vertices of the earlier plans, added to the current source's progress."""
+        return self._index_offset
+
+    @property
+    def mark(self) -> tuple[float, float] | None:
+        """(time s, distance to go m) the stall window runs from (None: not started)."""
+        return self._mark
+
+    @mark.setter
+    def mark(self, value: tuple[float, float] | None) -> None:
+        self._mark = value
+
+    def would_remember(self, obstacle_id: str) -> bool:
+        """Whether :meth:`observe` would add ``obstacle_id`` to the memory now."""
+        return (
+            obstacle_id not in self._memory
+            and obstacle_id not in self._static_ids
+            and obstacle_id in self._shapes
+        )
+
+    @property
     def memory(self) -> tuple[str, ...]:
         """Ids of the remembered obstacles, in the order they were first sensed."""
         return tuple(self._memory)
@@ -238,10 +307,13 @@ class Navigator:
     def _stalled(self, t: float, position: Sequence[float]) -> bool:
         """No ``stall_progress`` m of improvement of the distance to go in ``stall_window`` s."""
         to_go = self.distance_to_go(position)
-        if self._mark is None or to_go < self._mark[1] - self.config.stall_progress:
-            self._mark = (t, to_go)  # progress: the window starts afresh
-            return False
-        return t - self._mark[0] >= self.config.stall_window
+        m = self._mark
+        stalled, has, mt, md = replan_stall(
+            float(t), float(to_go), m is not None, *(m or (0.0, 0.0)),
+            self.config.stall_progress, self.config.stall_window,
+        )  # fmt: skip
+        self._mark = (float(mt), float(md)) if has else None
+        return bool(stalled)
 
     def _replan(self, t: float, position: Sequence[float], reason: str) -> None:
         spec = self.spec

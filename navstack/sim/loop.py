@@ -14,7 +14,10 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, Protocol, TypeVar, runtime_checkable
 
+import numpy as np
+
 from navstack.errors import ConfigError
+from navstack.sim.stall import stall_rule
 from navstack.sim.status import ExitStatus
 
 MAX_TICKS = 5_000_000
@@ -296,6 +299,16 @@ class LoopRobot(Protocol[S, R]):
         ...
 
 
+@runtime_checkable
+class FastForward(Protocol):
+    """A loop robot that can run ticks in compiled code (the unicycle's fast path)."""
+
+    def fast_forward(self, sim: Simulation[Any, Any]) -> int:
+        """Run compiled ticks from ``sim``'s next tick until one needs the Python loop;
+        return how many ran (0: the next tick is the Python loop's)."""
+        ...
+
+
 class RunResult(Protocol):
     """What every robot's run result offers (the unicycle's ``SimResult``, the quad-rotor's
     ``QuadResult``)."""
@@ -380,19 +393,25 @@ class Simulation(Generic[S, R]):
         self.robot = robot
         self.config = config
         self.goal_source: GoalSource = as_goal_source(goal)
-        self._n_max = config.max_ticks
+        self.max_ticks = config.max_ticks
+        """Ticks of a run that reaches its time limit."""
         # checked once: isinstance with a runtime protocol costs microseconds per call
-        self._reports_progress = isinstance(self.goal_source, ProgressSource)
+        self.reports_progress = isinstance(self.goal_source, ProgressSource)
+        """Whether the goal source reports a waypoint index (recorded)."""
         self._judge = self.goal_source if isinstance(self.goal_source, EndJudge) else None
         self._observer = self.goal_source if isinstance(self.goal_source, Observer) else None
-        self._bounds = robot.bounds
+        self.bounds = robot.bounds
+        """The map's (low, high) corners the robot centre may not leave (None: unbounded)."""
         self._to_go = (
             self.goal_source.distance_to_go if isinstance(self.goal_source, StallMeasure) else None
         )
-        self._stall_n = max(1, round(config.stall_window / config.dt))
-        self._best_hist: list[float] = []
-        self._best = math.inf
-        self._stall_index = -1
+        self.stall_n = max(1, round(config.stall_window / config.dt))
+        """Ticks in the stall window."""
+        self.stall_ring = np.zeros(self.stall_n + 1)
+        """Ring buffer of the stall rule (:func:`navstack.sim.stall.stall_rule`)."""
+        self.stall_count = 0
+        self.stall_best = math.inf
+        self.stall_index = -1
         self._violated = False
         self._reached = False
         self._time_to_goal = math.nan
@@ -440,7 +459,7 @@ class Simulation(Generic[S, R]):
         g = src(t, pos)
         if not finite(g):
             return self._numeric("goal")
-        index = src.progress if self._reports_progress else -1  # type: ignore[attr-defined]
+        index = src.progress if self.reports_progress else -1  # type: ignore[attr-defined]
         tick = robot.tick(k, t, state, g, src)
         if tick.nonfinite:
             return self._numeric(tick.nonfinite)
@@ -453,7 +472,7 @@ class Simulation(Generic[S, R]):
         clearance = tick.clearance
         if clearance <= 0.0:
             return self._end(ExitStatus.COLLISION)
-        if self._bounds is not None and not _inside(pos, self._bounds, cfg.violation_tolerance):
+        if self.bounds is not None and not _inside(pos, self.bounds, cfg.violation_tolerance):
             return self._end(ExitStatus.OUT_OF_BOUNDS)
         if clearance < robot.radius - cfg.violation_tolerance:
             self._violated = True
@@ -467,7 +486,7 @@ class Simulation(Generic[S, R]):
             if self._stalled(index, to_go):
                 return self._end(ExitStatus.STALLED)
         self.state = robot.advance(k, state, tick)
-        if self.k == self._n_max:
+        if self.k == self.max_ticks:
             if final is None and self._judge is not None:  # a moving target: where it ended
                 status = self._judge.end_status(
                     self.k * cfg.dt, robot.position(self.state), cfg.goal_tolerance
@@ -479,14 +498,17 @@ class Simulation(Generic[S, R]):
 
     def _stalled(self, index: int, waypoint_distance: float) -> bool:
         """The stall rule: no ``stall_progress`` m of best distance over ``stall_window`` s."""
-        if index != self._stall_index:  # a new waypoint: progress is measured afresh
-            self._stall_index, self._best, self._best_hist = index, math.inf, []
-        self._best = min(self._best, waypoint_distance)
-        self._best_hist.append(self._best)
-        n = self._stall_n
-        return len(self._best_hist) > n and (
-            self._best_hist[-n - 1] - self._best < self.config.stall_progress
+        stalled, self.stall_count, self.stall_best, self.stall_index = stall_rule(
+            self.stall_ring,
+            self.stall_count,
+            self.stall_best,
+            self.stall_index,
+            int(index),
+            float(waypoint_distance),
+            self.stall_n,
+            float(self.config.stall_progress),
         )
+        return bool(stalled)
 
     def _end(self, status: ExitStatus) -> bool:
         self.status = status
@@ -515,7 +537,15 @@ class Simulation(Generic[S, R]):
         )
 
     def run(self) -> R:
-        """Step to the end and return the result."""
-        while self.step():
-            pass
+        """Step to the end and return the result.
+
+        A robot that can run ticks compiled (:class:`FastForward`) runs as many as it can
+        between the ticks this loop runs itself; the result is the same bit for bit.
+        """
+        fast = self.robot.fast_forward if isinstance(self.robot, FastForward) else None
+        while True:
+            if fast is not None:
+                fast(self)
+            if not self.step():
+                break
         return self.result()
