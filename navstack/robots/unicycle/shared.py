@@ -102,6 +102,7 @@ from navstack.robots.unicycle.shared_kernel import (
     SIDE_MEMORY,
     STEP_ROOM,
 )
+from navstack.robots.unicycle.target_speed import TargetSpeedLaw
 from navstack.robots.unicycle.vectors import Vec2
 from navstack.sensors.range_sensor import Detection
 
@@ -292,7 +293,8 @@ def controller_params(law: TrackingLaw, config: SharedControllerConfig) -> NDArr
     ----------
     law : TrackingLaw
         :class:`~navstack.robots.unicycle.laws.SensorNoiseLaw` or
-        :class:`~navstack.robots.unicycle.laws.SaturationLaw` (the compiled laws).
+        :class:`~navstack.robots.unicycle.laws.SaturationLaw` (the compiled laws), either one
+        possibly wrapped in :class:`~navstack.robots.unicycle.target_speed.TargetSpeedLaw`.
     config : SharedControllerConfig
         The controller's settings.
 
@@ -317,6 +319,8 @@ def controller_params(law: TrackingLaw, config: SharedControllerConfig) -> NDArr
     cp[sk.P_GUARD_ENABLED], cp[sk.P_GUARD_RATE] = float(g.enabled), g.rate
     cp[sk.P_GUARD_FORWARD], cp[sk.P_GUARD_LATERAL] = g.forward_bound, g.lateral_bound
     cp[sk.P_GUARD_ANGULAR], cp[sk.P_GUARD_NOISE] = g.angular_bound, g.noise_bound
+    if isinstance(law, TargetSpeedLaw):  # a what-if of the Fig 3.1 sweep: nu_d raised
+        cp[sk.P_TARGET_SPEED], law = law.speed, law.inner
     if isinstance(law, SensorNoiseLaw):
         n = law.gains
         cp[sk.P_LAW], cp[sk.P_LAM_C1] = sk.LAW_SENSOR_NOISE, n.lam

@@ -96,7 +96,8 @@ P_LAM_C1 = 23
 P_C2 = 24
 P_V_MAX = 25
 P_OMEGA_MAX = 26
-N_PARAMS = 27
+P_TARGET_SPEED = 27  # constant forward speed added to nu_d (2.13): TargetSpeedLaw, 0 by default
+N_PARAMS = 28
 
 
 @kernel
@@ -104,6 +105,7 @@ def _law(
     cp: NDArray[np.float64], ex: float, ey: float, et: float, nu_d: float, omega_d: float
 ) -> tuple[float, float]:
     """The configured law's (ν, ω) for error ε and feedforward (ν_d, ω_d)."""
+    nu_d = nu_d + cp[P_TARGET_SPEED]
     if cp[P_LAW] == LAW_SENSOR_NOISE:
         return sensor_noise_command(
             ex, ey, et, nu_d, omega_d, cp[P_KX], cp[P_KY], cp[P_KTHETA], cp[P_ALPHA],
