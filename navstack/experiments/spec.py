@@ -4,7 +4,7 @@ A spec names a trial kind, the scenarios (map files), laws and planners to combi
 many trials each combination gets and what varies per trial::
 
     name: bug_trap_1000
-    description: Bug Trap, random unplanned obstacles, disturbance within α
+    description: Bug Trap, random unplanned obstacles, disturbance within δ̄ = 0.03
     kind: unicycle_mission        # a name in navstack.experiments.kinds.unicycle.TRIAL_KINDS
     master_seed: 2020
     trials: 1000                  # per combination of scenario x law x planner

@@ -2,24 +2,24 @@
 
 Format (paths relative to the spec file)::
 
-    name: fig3_5                      # optional, default: the file stem
-    figure: "3.5/3.6"                 # the thesis figure(s) it reproduces
-    title: Bug Trap, RRT + shared control
+    name: fig3_1                      # optional, default: the file stem
+    figure: "3.1"                     # the thesis figure(s) it reproduces
+    title: One obstacle, the two laws
     kind: unicycle                    # unicycle | teleop | quad
-    map: ../maps/bug_trap.yaml
-    defaults: {law: saturation, planner: rrt, seed: 0}   # settings shared by every run
+    map: ../maps/fig3_1.yaml
+    defaults: {planner: none, seed: 0}                  # settings shared by every run
     runs:                             # at least one; each a label plus its own settings
-      - {label: rrt + shared control}
-      - {label: controller alone, planner: none}
+      - {label: sensor_noise, law: sensor_noise}
+      - {label: saturation, law: saturation}
     claims:                           # the package's guarantees: a false one fails the run
-      - {run: rrt + shared control, metric: status, op: "==", value: reached_goal}
+      - {run: all, metric: status, op: "==", value: reached_goal}
       - {run: all, metric: min_clearance_minus_r, op: ">=", value: 0.0}
     thesis:                           # the thesis's stated results: reported, never fail it
-      - {quote: "the saturation law reaches the goal faster", run: saturation,
+      - {quote: "the saturation controller reaching the goal faster", run: saturation,
          metric: time_to_goal, op: "<", than: sensor_noise,
          reason: why it is not reproduced (shown when it is not), condition: target_speed}
     sweeps:                           # where a not-reproduced thesis result does hold
-      - {setting: target_speed, from: 0.0, to: 0.8, step: 0.02, runs: [saturation, sensor_noise]}
+      - {setting: target_speed, from: 0.0, to: 0.8, step: 0.02, runs: [sensor_noise, saturation]}
 
 Claims of three kinds, kept apart in the report and the summary line:
 

@@ -203,8 +203,11 @@ def test_report_cli_writes_markdown_html_figures_and_csv(results: Path, tmp_path
     assert md.count("⚠ OUTSIDE: disturbance bound 0.05 > δ̄ = 0.03") == 2
     for name in ("success.png", "min_clearance.png", "time_to_goal.png", "planning_time.png"):
         assert (out / name).stat().st_size > 1000 and f"({name})" in md
+    # the trials' unplanned circles: how many each met, per group
+    assert "## Unplanned obstacles met per trial" in md
+    assert "| group | trials | min | median [IQR] | max | trials meeting 0 / 1 / 2 / ≥ 3 |" in md
     page = (out / "report.html").read_text()
-    assert page.startswith("<!DOCTYPE html>") and page.count("<table>") == 3
+    assert page.startswith("<!DOCTYPE html>") and page.count("<table>") == 4
     with open(csv_path, newline="") as fh:
         table = list(csv.DictReader(fh))
     assert len(table) == 6 and {"trial_index", "seed_sim", "min_clearance_minus_r"} <= set(table[0])
