@@ -4,8 +4,10 @@ Verbs:
 
 - ``navstack run MAP``: plan with OMPL over the map's static obstacles, then drive the plan
   with the waypoint sequencer and the shared controller (``--no-plan``: the controller alone,
-  fed the final goal); write figures, metrics and per-tick CSVs to ``--out``; print a summary.
-- ``navstack plan MAP``: plan only; print the result, write the tree-and-path figure.
+  fed the final goal); write figures, metrics and per-tick CSVs to ``--out`` (``--animate``:
+  also an animated GIF); print a summary.
+- ``navstack plan MAP``: plan only; print the result, write the tree-and-path figure
+  (``--compare A,B --runs N``: compare planner presets, with a Planner Arena database).
 - ``navstack teleop MAP``: steer with the arrow keys in a live window (or ``--script FILE``
   headless); the shared controller keeps the robot safe.
 - ``navstack experiment NAME`` / ``--all``: regenerate a thesis figure from its spec in
@@ -368,6 +370,21 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.add_argument("--no-figures", action="store_true", help="write metrics and CSVs only")
     run.add_argument(
+        "--animate",
+        action="store_true",
+        help="also write animation.gif into --out (and animation.mp4 when ffmpeg is on the "
+        "PATH): the robot with its avoidance region coloured by zeta, its sensing range and "
+        "detections, the plan and any replans, moving obstacles where they are, a clock; the "
+        "quad-rotor top-down and from the side; at most --animate-frames frames",
+    )
+    run.add_argument(
+        "--animate-frames",
+        type=int,
+        default=200,
+        metavar="N",
+        help="most frames in the animation, evenly spaced in time (default 200, at least 2)",
+    )
+    run.add_argument(
         "--strict",
         action="store_true",
         help="refuse a run that falls outside the robot's stated safety assumptions (exit 2); "
@@ -397,6 +414,18 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--no-figures", action="store_true", help="write plan.json and CSV only")
     plan.add_argument(
         "--list-planners", action="store_true", help="list the planner presets and exit"
+    )
+    plan.add_argument(
+        "--compare",
+        default=None,
+        metavar="PRESET,...",
+        help="compare planner presets (e.g. rrt,rrtconnect,prmstar): each runs --runs times, "
+        "seeds --seed, --seed+1, ...; prints a table (success, time, length, with spread); "
+        "--out writes arena.log and arena.db (OMPL's benchmark format, for Planner Arena), "
+        "table.md, table.csv and comparison.png",
+    )
+    plan.add_argument(
+        "--runs", type=int, default=10, metavar="N", help="with --compare: runs per preset (10)"
     )
 
     teleop_command.add_parser(sub)
@@ -503,6 +532,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     for law in laws:
         if law not in kind.law_names():
             raise ConfigError(unknown_name_message(f"{kind.name} law", law, kind.law_names()))
+    if args.animate and args.out is None:
+        raise ConfigError("--animate writes into the output folder: give --out DIR")
+    if args.animate_frames < 2:
+        raise ConfigError(f"--animate-frames must be at least 2, got {args.animate_frames}")
     options = {**vars(args), "faults": _faults(args)}
     runs = {law: kind.run_spec(spec, {**options, "law": law}) for law in laws}
     first = next(iter(runs.values()))
@@ -556,10 +589,29 @@ def _cmd_run(args: argparse.Namespace) -> int:
             files += write_mission(
                 folder, spec, mission, _settings(args), figures=not args.no_figures
             )
+            if args.animate and mission.sim is not None:
+                movie = kind.movie(
+                    spec, runs[law], mission.sim, mission.plan, mission.replans,
+                    max_frames=args.animate_frames,
+                )  # fmt: skip
+                files += _write_movie(folder, movie, "animation")
         print(f"wrote {len(files)} files to {args.out}/")
     else:
         print(NO_FILES_HINT)
     return _worst([m.status for m in missions.values()])
+
+
+def _write_movie(folder: Path, movie: object, name: str) -> list[Path]:
+    """Write an animation and say how many frames and how long rendering took (CPU s)."""
+    import time
+
+    from navstack.outputs import write_animation
+
+    t0 = time.process_time()
+    files = write_animation(folder, movie, name=name)
+    frames = getattr(movie, "frames", 0)
+    print(f"{'':>13}  {name}: {frames} frames, rendered in {time.process_time() - t0:.1f} s CPU")
+    return files
 
 
 def _fault_scope(faults: FaultConfig) -> str:
@@ -580,6 +632,11 @@ def _run_without_plan(
         files = write_run(
             args.out, spec, results, _settings(args), robot=kind, figures=not args.no_figures
         )
+        if args.animate:
+            for law, res in results.items():
+                movie = kind.movie(spec, runs[law], res, max_frames=args.animate_frames)
+                name = "animation" if len(results) == 1 else f"animation_{law}"
+                files += _write_movie(args.out, movie, name)
         print(f"wrote {len(files)} files to {args.out}/")
     else:
         print(NO_FILES_HINT)
@@ -594,10 +651,13 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.map is None:
         raise ConfigError("plan: give a map file (or --list-planners)")
     spec = _load(args)
+    if args.compare is not None:
+        return _compare_planners(args, spec)
     config = _preset(args)
     print(f"navstack plan: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m")
     progress = _progress_printer(config.time_budget)
-    res = plan_map(spec, config, seed=args.seed, progress=progress)
+    turning = robot_for_map(spec.dim, None, spec.source).turning_radius(None)
+    res = plan_map(spec, config, seed=args.seed, progress=progress, turning_radius=turning)
     if progress is not None and sys.stderr.isatty():
         print(file=sys.stderr)
     print(_plan_summary(res))
@@ -609,6 +669,48 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     else:
         print(NO_FILES_HINT)
     return 0 if res.status is PlanStatus.EXACT else ExitStatus.PLANNER_FAILED.exit_code
+
+
+def _compare_planners(args: argparse.Namespace, spec: MapSpec) -> int:
+    """``navstack plan MAP --compare A,B,... --runs N``: the table, and the files with --out."""
+    from navstack.experiments.planner_report import TABLE_HEADER, table_rows
+    from navstack.experiments.planners import compare_planners, parse_presets, planner_stats
+
+    presets = parse_presets(args.compare)
+    print(
+        f"navstack plan: {spec.name} ({spec.source}), r = {spec.robot_radius:g} m; comparing "
+        f"{', '.join(presets)}, {args.runs} runs each, seeds {args.seed}.."
+        f"{args.seed + args.runs - 1}"
+    )
+    results = compare_planners(
+        spec,
+        presets,
+        runs=args.runs,
+        seed=args.seed,
+        time_budget=args.time_budget,
+        turning_radius=robot_for_map(spec.dim, None, spec.source).turning_radius(None),
+    )
+    stats = planner_stats(results)
+    rows = [list(TABLE_HEADER), *table_rows(stats)]
+    widths = [max(len(r[k]) for r in rows) for k in range(len(TABLE_HEADER))]
+    for r in rows:
+        print("  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)))
+    if args.out is not None:
+        from navstack.experiments.planner_report import write_planner_comparison
+
+        files = write_planner_comparison(
+            args.out, spec, results, stats, seed=args.seed, time_budget=args.time_budget,
+            figures=not args.no_figures,
+        )  # fmt: skip
+        print(f"wrote {len(files)} files to {args.out}/")
+    else:
+        print(
+            NO_FILES_HINT.replace(
+                "metrics, per-tick CSVs and figures", "Planner Arena database, table and figure"
+            )
+        )
+    solved_any = any(s.solved for s in stats)
+    return 0 if solved_any else ExitStatus.PLANNER_FAILED.exit_code
 
 
 def _cmd_check(args: argparse.Namespace) -> int:

@@ -68,6 +68,11 @@ class RobotKind(Protocol):
         or the run's own target)."""
         ...
 
+    def turning_radius(self, run: Any | None) -> float | None:
+        """Its smallest turning radius for curvature-bounded plans (Dubins, Reeds-Shepp), m;
+        ``None`` for a robot that turns on the spot at any speed (the quad-rotor)."""
+        ...
+
     def check_assumptions(self, spec: MapSpec, run: Any) -> list[str]:
         """Every stated assumption of its safety claim that ``run`` on ``spec`` falls outside
         (one short line each; empty when inside)."""
@@ -98,6 +103,20 @@ class RobotKind(Protocol):
     ) -> dict[str, Any]:
         """Its figures of one plan-and-execute run (file name -> matplotlib figure); ``replans``
         are the paths replanning found, shape (n, dim) each."""
+        ...
+
+    def movie(
+        self,
+        spec: MapSpec,
+        run: Any,
+        sim: Any,
+        plan: PlanResult | None = None,
+        replans: Sequence[Any] = (),
+        max_frames: int = 200,
+    ) -> Any:
+        """Its animation of a finished run (a :class:`~navstack.viz.animation.movie.Movie`),
+        at most ``max_frames`` frames; ``replans`` are the mission's
+        :class:`~navstack.sequencing.navigator.Replan` records."""
         ...
 
 
