@@ -389,9 +389,22 @@ CHECKS = (
         one(same),
     ),
     Check(README, "0 of 50, upper bound {},", HELD_U, fault("disturbance_hold"), RATE, one(upper)),
-    Check(README, "3 of {} trials (", HELD_U, fault("disturbance=10,"), "trials", one(same)),
-    Check(README, "3 of 75 trials ({},", HELD_U, fault("disturbance=10,"), RATE, one(same)),
-    Check(README, "[1.4, 11.1], {}) entered", HELD_U, fault("disturbance=10,"), FWORST, one(mm)),
+    Check(
+        README, "own α: {} of 75 trials", HELD_U, fault("disturbance=10,"), "violations", one(same)
+    ),
+    Check(README, "own α: 1 of {} trials (", HELD_U, fault("disturbance=10,"), "trials", one(same)),
+    Check(README, "of 75 trials ({},", HELD_U, fault("disturbance=10,"), RATE, one(same)),
+    Check(
+        README, "[0.2, 7.2], {}) on the obstacle", HELD_U, fault("disturbance=10,"), FWORST, one(mm)
+    ),
+    Check(
+        README,
+        "0 of 50, upper bound 7.1 %, {} at the goal",
+        HELD_U,
+        fault("disturbance_hold"),
+        SUCCESS,
+        one(lambda c: "all" if c.startswith("100.0 %") else c),
+    ),
     Check(
         README, "quad-rotor α_i: 0 of {})", HELD_Q, fault("disturbance_hold"), "trials", one(same)
     ),
@@ -437,7 +450,37 @@ CHECKS = (
     ),
     # the Monte Carlo README
     Check(
-        MC_README, "blind), 40 ticks {} (−0.034 m", HOLD_U, fault("dropout=40,"), RATE, one(same)
+        MC_README,
+        "40 ticks 15.8 % [8.5, 27.4] ({},",
+        HOLD_U,
+        fault("dropout=40,"),
+        FWORST,
+        one(lambda c: f"{number(c):+.3f} m".replace("-", "−")),
+    ),
+    Check(
+        MC_README,
+        "worst +0.026 m, {} at the goal;",
+        HOLD_U,
+        fault("dropout=20,"),
+        SUCCESS,
+        one(lambda c: "all" if c.startswith("100.0 %") else c),
+    ),
+    Check(MC_README, "(1 of {},", HELD_U, fault("disturbance=10,"), "trials", one(same)),
+    Check(
+        MC_README,
+        "0 of 50 (Wilson upper bound 7.1 %, worst {}), all at the goal",
+        HELD_U,
+        fault("disturbance_hold"),
+        FWORST,
+        one(lambda c: f"{number(c):+.3f} m"),
+    ),
+    Check(
+        MC_README,
+        "`faults_unicycle`), 40 ticks {} (",
+        HOLD_U,
+        fault("dropout=40,"),
+        RATE,
+        one(same),
     ),
     Check(
         MC_README,

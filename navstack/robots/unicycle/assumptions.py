@@ -16,7 +16,7 @@ r); the rest below come from what the guard's proof and the switch need. Each is
    build_controller`), so the guard assumes exactly what the simulation draws. Measured
    against it (the Monte Carlo studies state their claim within δ̄ instead): drawn afresh
    each tick at 0.3 the robot stayed out (``liveness_disturbance*``), but *held* at ±0.3 for
-   the whole run it entered, 3 of 75 trials on the obstacle field (``faults_held_unicycle``,
+   the whole run it entered, 1 of 75 trials on the obstacle field (``faults_held_unicycle``,
    −8.5 mm) and 7 of 18 with circles on the plan (``bug_trap_stress``, −6.2 cm); held at
    0.03 none did. So this check admits held disturbances the claim does not survive.
    **No lateral slip** (thesis section 2.1, the non-holonomic constraint ``ν_l = 0``; its
