@@ -1,7 +1,7 @@
 """The report of a Monte Carlo results database: numbers first, then Markdown, HTML, figures.
 
 :func:`summarize` groups the trials by spec, kind, scenario, law, planner and whether they ran
-within the thesis's assumptions (trials outside them, e.g. a disturbance bound above α, are
+within the thesis's assumptions (trials outside them, e.g. a disturbance bound above δ̄, are
 never mixed with the others) and returns a :class:`GroupStats` per group: success rate with
 its Wilson 95% interval, exit-status counts, collisions and avoidance-region violations with
 the worst clearance minus r and the seeds of every violating trial, and the samples of time
@@ -113,6 +113,7 @@ def _stats(key: tuple[str, str, str, str, str, bool], rows: list[Mapping[str, An
         "switches": _floats(ran, "switches"),
         "planning_time": _floats(ran, "planning_time"),
         "compute_time_per_tick": _floats(ran, "compute_time_per_tick"),
+        "unplanned_met": _floats(ran, "unplanned_met"),
     }
     reasons = tuple(sorted({str(r["assumptions"]) for r in rows if r.get("assumptions")}))
     return GroupStats(
@@ -269,7 +270,7 @@ _NUMBER = re.compile(r"[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 
 def merge_reasons(reasons: Sequence[str]) -> str:
     """One text for several reasons that differ only in their numbers, with each varying
-    number shown as its range: ``disturbance bound 0.031–0.06 > α = 0.03``."""
+    number shown as its range: ``disturbance bound 0.031–0.06 > δ̄ = 0.03``."""
     if not reasons:
         return "outside"
     templates = {_NUMBER.sub("#", r) for r in reasons}
@@ -309,6 +310,31 @@ def summary_row(g: GroupStats) -> list[str]:
     ]
 
 
+ENCOUNTER_HEADER = (
+    "group",
+    "trials",
+    "min",
+    "median [IQR]",
+    "max",
+    "trials meeting 0 / 1 / 2 / ≥ 3",
+)
+"""Columns of the table of unplanned obstacles met per trial."""
+
+
+def encounter_row(g: GroupStats) -> list[str]:
+    """One row of the encounters table: the distribution of ``unplanned_met`` in ``g``."""
+    a = g.samples["unplanned_met"]
+    counts = [int(np.sum(a == k)) for k in (0, 1, 2)] + [int(np.sum(a >= 3))]
+    return [
+        g.label,
+        str(a.size),
+        f"{a.min():.0f}",
+        _median_iqr(a, digits=0),
+        f"{a.max():.0f}",
+        " / ".join(map(str, counts)),
+    ]
+
+
 def claim_text(groups: Sequence[GroupStats]) -> str:
     """The safety claim as a number: violations among the trials within the assumptions."""
     inside = [g for g in groups if g.within]
@@ -321,11 +347,19 @@ def claim_text(groups: Sequence[GroupStats]) -> str:
         who = f"{worst.label}, " if len(inside) > 1 else ""
         where = f" ({who}trial {worst.worst_trial})"
     value = worst.worst_clearance_minus_r if worst is not None else math.nan
+    head = "Safety claim (no avoidance-region violation within the thesis's assumptions): "
+    if n == 0:
+        return head + "no trials within the assumptions, so the claim is not tested here."
     verdict = "holds" if v == 0 else "FAILS"
+    low, high = wilson_interval(v, n)
+    rate = (
+        f"violation rate below {100 * high:.1f} % (Wilson 95 % upper bound)"
+        if v == 0
+        else f"violation rate {100 * v / n:.1f} % [{100 * low:.1f}, {100 * high:.1f}]"
+    )
     return (
-        f"Safety claim (no avoidance-region violation within the thesis's assumptions): "
-        f"{v} violation(s) in {n} trial(s), worst min clearance − r = {_fmt(value, 5)} m"
-        f"{where}: {verdict}."
+        f"{head}{v} violation(s) in {n} trial(s) ({rate}), worst min clearance − r = "
+        f"{_fmt(value, 5)} m{where}: {verdict}."
     )
 
 
@@ -400,6 +434,15 @@ def build_report(
             rep.add("p", f"... and {len(violating) - 50} more violating trial(s).")
     inside = [g for g in groups if g.within]
     outside = [g for g in groups if not g.within]
+    met = [g for g in groups if g.samples.get("unplanned_met", np.zeros(0)).size]
+    if met:
+        rep.add("h2", "Unplanned obstacles met per trial")
+        rep.add(
+            "p",
+            "An unplanned obstacle is met when the robot centre comes within r + 0.5 m of its "
+            "surface; trials with moving obstacles are not counted.",
+        )
+        rep.add("table", (ENCOUNTER_HEADER, [encounter_row(g) for g in met]))
     rep.add("h2", "Within the thesis's assumptions")
     if inside:
         rep.add("table", (SUMMARY_HEADER, [summary_row(g) for g in inside]))
@@ -409,9 +452,10 @@ def build_report(
         rep.add("h2", "⚠ Outside the thesis's assumptions (not covered by the proof)")
         rep.add(
             "p",
-            "These trials break an assumption of the safety proof (e.g. a disturbance bound "
-            "above α = 0.03); their numbers are reported apart and do not count toward the "
-            "claim above.",
+            "These trials break an assumption of the safety claim (e.g. a unicycle "
+            "disturbance bound above the thesis's δ̄ = 0.03 m/s, rad/s, a tenth of the "
+            "controller's α = 0.3; a quad-rotor one above the preset's α_i); their numbers "
+            "are reported apart and do not count toward the claim above.",
         )
         rep.add("table", (SUMMARY_HEADER, [summary_row(g) for g in outside]))
     if faults:

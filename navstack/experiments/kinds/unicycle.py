@@ -24,14 +24,15 @@ from navstack.experiments.kinds.base import (
     moving_count,
     moving_reason,
     place_field,
+    place_on_plan,
     place_unplanned,
     placed_motion,
     planner_fingerprint,
 )
 from navstack.experiments.params import Where
 from navstack.experiments.seeding import TrialSeeds
-from navstack.mission import run_mission
-from navstack.planning import PlannerConfig, load_preset
+from navstack.mission import plan_map, run_mission
+from navstack.planning import PlannerConfig, PlanStatus, load_preset
 from navstack.registry import unknown_name_message
 from navstack.robots.registry import get_robot
 from navstack.robots.unicycle.assumptions import UnicycleAssumptions
@@ -39,15 +40,22 @@ from navstack.robots.unicycle.laws import LAWS
 from navstack.robots.unicycle.scenario import LAYERS, RunSpec, thesis_disturbance
 from navstack.sequencing import SequencerConfig
 from navstack.sequencing.navigator import ReplanConfig
-from navstack.sim.faults import faults_from_mapping
+from navstack.sim.faults import (
+    CONTROLLER_ALPHA,
+    THESIS_DISTURBANCE_BOUND,
+    faults_from_mapping,
+)
 from navstack.sim.loop import SimConfig
 from navstack.world.fcl_world import World
 from navstack.world.mapfile import load_map
 from navstack.world.shapes import Circle
 from navstack.world.spec import MapSpec
 
-ALPHA = 0.03
-"""The disturbance bound α of the thesis's unicycle experiments (section 3.1), m/s and rad/s."""
+DISTURBANCE_BOUND = THESIS_DISTURBANCE_BOUND
+"""δ̄ = 0.03 m/s, rad/s: the realised disturbance bound of the thesis's unicycle experiments
+(section 3.1), the studies' default and the bound their safety claim is stated within. The
+controller's own α is 0.3 (:data:`~navstack.sim.faults.CONTROLLER_ALPHA`): a trial above δ̄
+may still be within what the controller is designed for, but it is reported apart."""
 
 # -- unicycle_mission ------------------------------------------------------------------------
 
@@ -56,7 +64,8 @@ _UNICYCLE_PARAMS: dict[str, str] = {
     "duration": "time limit, s (default 120)",
     "extend_duration": "limit: plan length / 0.3 m/s, twice that with replanning (default true)",
     "dt": "control period, s (default 0.01)",
-    "disturbance_bound": "bound of each disturbance component, m/s, rad/s (default α = 0.03)",
+    "disturbance_bound": "bound of each disturbance component, m/s, rad/s "
+    "(default δ̄ = 0.03; the controller's α is 0.3)",
     "sensor_noise": "closest-point noise bound, m (default 0)",
     "sensor_range": "sensing range, m (default 3)",
     "feedforward": "goal, target or none (default goal)",
@@ -79,7 +88,7 @@ _DEFAULTS: dict[str, Any] = {
     "duration": 120.0,
     "extend_duration": True,
     "dt": 0.01,
-    "disturbance_bound": ALPHA,
+    "disturbance_bound": DISTURBANCE_BOUND,
     "sensor_noise": 0.0,
     "sensor_range": 3.0,
     "feedforward": "goal",
@@ -240,6 +249,8 @@ def _sample_unicycle(
         out["unplanned"] = "map"
     elif unplanned == "none":
         out["unplanned"] = []
+    elif isinstance(unplanned, Mapping) and unplanned.get("placement") == "on_plan":
+        out.update(_on_plan(unplanned, context, spec, static, start, heading, goal, rng))
     else:
         out["unplanned"] = place_unplanned(unplanned, spec, static, start, goal, rng)
     out.update(moving_count(out["unplanned"], spec))
@@ -247,6 +258,45 @@ def _sample_unicycle(
         out["field"] = field
     out.update(realised_faults(params, rng))  # drawn last: the other draws stay the same
     return out
+
+
+def _on_plan(
+    cfg: Mapping[str, Any],
+    context: UnicycleContext,
+    spec: MapSpec,
+    static: World,
+    start: tuple[float, ...],
+    heading: float,
+    goal: tuple[float, ...],
+    rng: np.random.Generator,
+) -> dict[str, Any]:
+    """Unplanned circles on the trial's own plan: the plan is made here over the static map
+    with a seed drawn from the sample generator (``plan_seed``, which the run then plans
+    with, so it flies the same plan) and the circles placed on it (:func:`place_on_plan`)."""
+    if context.planner is None:
+        raise ValueError("unplanned placement on_plan needs a planner (not 'none')")
+    plan_seed = int(rng.integers(0, 2**31 - 1))
+    trial = replace(spec, start=tuple(start), start_heading=heading, goal=tuple(goal))
+    plan = plan_map(trial, context.planner, seed=plan_seed)
+    if plan.status is not PlanStatus.EXACT or plan.path is None:
+        raise ValueError(f"no exact plan to place obstacles on (plan status {plan.status.value})")
+    placed = place_on_plan(cfg, spec, static, np.asarray(plan.path), rng)
+    return {"unplanned": placed, "plan_seed": plan_seed}
+
+
+def unplanned_met(realised: Mapping[str, Any], spec: MapSpec, mission: Any) -> dict[str, int]:
+    """``unplanned_met`` (static unplanned circles the robot came within ``r + 0.5`` m of,
+    :func:`~navstack.reproduce.derived.obstacles_met`) and ``unplanned_count``; empty when the
+    trial has moving obstacles, none, or no run."""
+    from navstack.reproduce.derived import obstacles_met
+
+    circles = [o for o in spec.unplanned if isinstance(o, Circle)]
+    if not circles or mission.sim is None or spec.motion or realised.get("moving"):
+        return {}
+    centers = np.array([c.center for c in circles], dtype=float)
+    radii = np.array([c.radius for c in circles], dtype=float)
+    met = obstacles_met(mission.sim.state[:, :2], centers, radii, spec.robot_radius)
+    return {"unplanned_met": met, "unplanned_count": len(circles)}
 
 
 def trial_map(realised: Mapping[str, Any], spec: MapSpec) -> MapSpec:
@@ -294,7 +344,8 @@ def _run_unicycle(
         run,
         context.planner,
         use_planner=context.planner is not None,
-        planner_seed=seeds.planner,
+        # an on_plan placement planned with its own seed: fly that plan
+        planner_seed=int(realised.get("plan_seed", seeds.planner)),
         sequencer=SequencerConfig(
             follow=realised.get("follow", "waypoints"),
             acceptance_radius=float(realised["acceptance_radius"]),
@@ -302,12 +353,15 @@ def _run_unicycle(
         replan=ReplanConfig(enabled=bool(realised.get("replan", False))),
         extend_duration=bool(realised["extend_duration"]),
     )
-    return {**mission.metrics(), "layer": run.layer}
+    return {**mission.metrics(), "layer": run.layer, **unplanned_met(realised, spec, mission)}
 
 
 def _unicycle_assumptions(realised: Mapping[str, Any]) -> str:
     d = float(realised["disturbance_bound"])
-    out = [f"disturbance bound {d:g} > α = {ALPHA:g}"] if d > ALPHA + 1e-12 else []
+    out = []
+    if d > DISTURBANCE_BOUND + 1e-12:
+        ratio = d / CONTROLLER_ALPHA
+        out.append(f"disturbance bound {d:g} > δ̄ = {DISTURBANCE_BOUND:g} ({ratio:.3g} α)")
     slip = thesis_disturbance(str(realised.get("law", "")), d).lateral
     if slip > UnicycleAssumptions().max_lateral_slip:  # the sensor-noise law's δ_2 (item 1)
         out.append(f"lateral slip {slip:g} m/s (the claim assumes none)")
