@@ -71,7 +71,7 @@ def cache_dir(key: str) -> Path:
     return Path.home() / ".cache" / "navstack" / "numba" / key
 
 
-numba.config.CACHE_DIR = str(cache_dir(source_key()))
+numba.config.CACHE_DIR = str(cache_dir(source_key()))  # type: ignore[attr-defined]
 
 
 def kernel(fn: F) -> F:
