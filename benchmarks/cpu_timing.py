@@ -10,9 +10,12 @@ from typing import Any
 
 
 @contextmanager
-def timed(owner: type, name: str, spent: dict[str, float]) -> Iterator[None]:
-    """Accumulate the CPU time (s) of every ``owner.name`` call into ``spent[name]`` while
-    active (the method is wrapped on the class and restored on exit)."""
+def timed(
+    owner: object, name: str, spent: dict[str, float], calls: dict[str, int] | None = None
+) -> Iterator[None]:
+    """Accumulate the CPU time (s) of every ``owner.name`` call into ``spent[name]`` (and the
+    number of calls into ``calls[name]`` if given) while active (the attribute is wrapped on
+    ``owner``, a class or a module, and restored on exit)."""
     inner: Callable[..., Any] = getattr(owner, name)
 
     def wrapper(*args: Any, **kwargs: Any) -> Any:
@@ -21,6 +24,8 @@ def timed(owner: type, name: str, spent: dict[str, float]) -> Iterator[None]:
             return inner(*args, **kwargs)
         finally:
             spent[name] = spent.get(name, 0.0) + time.process_time() - t0
+            if calls is not None:
+                calls[name] = calls.get(name, 0) + 1
 
     setattr(owner, name, wrapper)
     try:

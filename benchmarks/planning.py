@@ -2,10 +2,19 @@
 
 Measured in one process and one run (these machines are noisy, so the ratios mean the most):
 
-1. RRT planning time, median over ``--seeds`` seeds (default 30; best of 3 solves each), of
-   ``navstack.planning.plan`` (no simplification) and of a bare OMPL + FCL solve written
-   directly against the two libraries with the same settings (RRT, goal bias 0.05, range 5 m,
-   the same exact sphere / capsule checks of radius r + margin, the same seeds). Target: the
+1. RRT planning cost, median over ``--seeds`` seeds (default 30; best of 3 solves each), of
+   ``navstack.mission.plan_map`` (which calls ``navstack.planning.plan``; no simplification)
+   and of a bare OMPL + FCL solve written directly against the two libraries with the same
+   settings (RRT, goal bias 0.05, range 5 m, the same exact sphere / capsule checks of radius
+   r + margin, the same seeds). The bare baseline is not C++ alone: its state validity
+   checker and motion validator are Python callbacks too (as OMPL's Python bindings require
+   for an FCL check), so the ratio measures navstack's adapter, not the cost of Python
+   callbacks. Measured in CPU time (``time.process_time``) over the whole call, set-up (FCL
+   objects, OMPL objects) included on both sides, and for navstack with ``plan()``'s copy of
+   the planner's search tree into numpy (``ompl_planner._tree``: ``PlannerData`` read vertex
+   by vertex), which happens after the solve and is outside ``PlanResult.planning_time``; the
+   copy is also timed on its own (its wrapper's CPU, counted per plan). The solve alone (wall
+   time, ``planning_time`` against the bare solve) is printed as well. Target: the whole-call
    ratio navstack / bare <= 1.2.
 2. RRT* path length after a 1 s budget (``--rrtstar-seeds`` seeds, margin 0 so the planner's
    free space is the obstacles grown by r) against the true shortest path on the same map,
@@ -29,6 +38,7 @@ from typing import Any
 import fcl
 import numpy as np
 import shapely
+from cpu_timing import timed
 from numpy.typing import NDArray
 from ompl import base as ob
 from ompl import geometric as og
@@ -37,7 +47,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from navstack.mission import plan_map
-from navstack.planning import PlannerConfig
+from navstack.planning import PlannerConfig, ompl_planner
 from navstack.world.mapfile import load_map
 from navstack.world.shapes import Box, Circle
 from navstack.world.spec import MapSpec
@@ -71,8 +81,10 @@ def _embed(rot2: NDArray[np.float64]) -> NDArray[np.float64]:
     return out
 
 
-def bare_rrt(spec: MapSpec, seed: int, radius: float) -> tuple[float, bool]:
-    """RRT written directly against OMPL and FCL; returns (planning time s, exact)."""
+def bare_rrt(spec: MapSpec, seed: int, radius: float) -> tuple[float, float, bool]:
+    """RRT written directly against OMPL and FCL (validity checks as Python callbacks, as in
+    navstack); returns (solve wall time s, CPU of the whole call with its set-up s, exact)."""
+    c0 = time.process_time()
     mgr, _objs = _bare_manager(spec)
 
     def free(obj: Any) -> bool:
@@ -123,7 +135,9 @@ def bare_rrt(spec: MapSpec, seed: int, radius: float) -> tuple[float, bool]:
     ss.setup()
     t0 = time.perf_counter()
     ss.solve(10.0)
-    return time.perf_counter() - t0, bool(ss.haveExactSolutionPath())
+    wall = time.perf_counter() - t0
+    exact = bool(ss.haveExactSolutionPath())
+    return wall, time.process_time() - c0, exact
 
 
 def shortest_path(spec: MapSpec, r: float, arc_segments: int = 16) -> tuple[float, float]:
@@ -177,24 +191,43 @@ def main() -> None:
     margin = 0.25
     cfg = PlannerConfig(algorithm="rrt", range=RANGE, margin=margin, simplify=False)
 
-    ours, bare = [], []
+    ours, bare, ours_cpu, bare_cpu, copy = [], [], [], [], []
     for seed in range(args.seeds):  # interleaved, best of 3 per seed: load spikes hit both alike
-        t_ours, t_bare = math.inf, math.inf
+        t_ours, t_bare, c_ours, c_bare, c_copy = (math.inf,) * 5
         for _ in range(3):
-            res = plan_map(spec, cfg, seed=seed)
+            spent: dict[str, float] = {}
+            calls: dict[str, int] = {}
+            with timed(ompl_planner, "_tree", spent, calls):
+                c0 = time.process_time()
+                res = plan_map(spec, cfg, seed=seed)
+                c_ours = min(c_ours, time.process_time() - c0)
             assert res.solved
+            c_copy = min(c_copy, spent["_tree"] / calls["_tree"])
             t_ours = min(t_ours, res.planning_time)
-            t, exact = bare_rrt(spec, seed, spec.robot_radius + margin)
+            t, c, exact = bare_rrt(spec, seed, spec.robot_radius + margin)
             assert exact
-            t_bare = min(t_bare, t)
+            t_bare, c_bare = min(t_bare, t), min(c_bare, c)
         ours.append(t_ours)
         bare.append(t_bare)
+        ours_cpu.append(c_ours)
+        bare_cpu.append(c_bare)
+        copy.append(c_copy)
     m_ours, m_bare = statistics.median(ours), statistics.median(bare)
-    print(f"Bug Trap RRT, {args.seeds} seeds (goal bias 0.05, range {RANGE} m, r + {margin} m):")
-    print(f"  navstack.planning.plan  median {1000 * m_ours:7.2f} ms")
-    print(f"  bare OMPL + FCL         median {1000 * m_bare:7.2f} ms")
-    verdict = "met" if m_ours <= 1.2 * m_bare else "NOT met"
-    print(f"  ratio {m_ours / m_bare:.3f} (target <= 1.2: {verdict})")
+    mc_ours, mc_bare = statistics.median(ours_cpu), statistics.median(bare_cpu)
+    m_copy = statistics.median(copy)
+    print(f"Bug Trap RRT, {args.seeds} seeds (goal bias 0.05, range {RANGE} m, r + {margin} m;")
+    print("  the bare baseline's validity checks are Python callbacks too, as navstack's are):")
+    print(
+        f"  whole call, CPU: navstack.mission.plan_map median {1000 * mc_ours:7.2f} ms, "
+        f"of which plan()'s tree copy {1000 * m_copy:.2f} ms ({100 * m_copy / mc_ours:.0f} %)"
+    )
+    print(f"  whole call, CPU: bare OMPL + FCL          median {1000 * mc_bare:7.2f} ms")
+    verdict = "met" if mc_ours <= 1.2 * mc_bare else "NOT met"
+    print(f"  ratio {mc_ours / mc_bare:.3f} (target <= 1.2: {verdict})")
+    print(
+        f"  the solve alone, wall: navstack planning_time median {1000 * m_ours:.2f} ms, bare "
+        f"{1000 * m_bare:.2f} ms, ratio {m_ours / m_bare:.3f} (tree copy not included)"
+    )
 
     lower, upper = shortest_path(spec, spec.robot_radius)
     star = PlannerConfig(
