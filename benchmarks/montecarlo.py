@@ -21,7 +21,10 @@ Comparisons, on the medians: scaling efficiency ``rate(2) / (2 rate(1))`` (targe
 ``rate(dask) / rate(pool, 2)`` (target >= 0.90), both wall time and so hostage to the machine's
 load; and their CPU counterparts, net CPU per trial of 1 worker / of 2 workers (>= 0.90: a
 second worker adds no more than 10 % CPU per trial) and of the pool / of Dask (>= 0.90). The
-rows of every run are checked to be identical (timing columns aside).
+rows of every run are checked to be identical (timing columns aside). Trial 0 is run once in
+this process first, so that the numba kernels the trials need are compiled into the on-disk
+cache before any measured run (a first run in a fresh clone otherwise compiles them, about
+25 CPU-s, inside the first worker).
 
 Usage::
 
@@ -36,11 +39,12 @@ import resource
 import statistics
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from navstack.experiments.backends import Backend, DaskBackend, ProcessPoolBackend
-from navstack.experiments.runner import run_spec, worker_ready
+from navstack.experiments.runner import make_tasks, run_batch, run_spec, worker_ready
 from navstack.experiments.spec import MonteCarloSpec, parse_spec
 from navstack.experiments.store import TIMING_COLUMNS, ResultStore
 from navstack.yamlsafe import load_yaml
@@ -106,6 +110,10 @@ def main() -> None:
         f"spec {spec.name}: {spec.total} trials, {spec.batch_size} per task; "
         f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f} at start"
     )
+    c0 = time.process_time()
+    (task,) = make_tasks(replace(spec, batch_size=1), [0])
+    run_batch(task)  # compiles what the trials need into the on-disk cache the workers load
+    print(f"warm-up: trial 0 in this process, {time.process_time() - c0:.1f} CPU-s")
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(args.rounds):
             for name in names[k % 3 :] + names[: k % 3]:  # rotate the order each round

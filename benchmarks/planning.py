@@ -13,9 +13,9 @@ Measured in one process and one run (these machines are noisy, so the ratios mea
    objects, OMPL objects) included on both sides, and for navstack with ``plan()``'s copy of
    the planner's search tree into numpy (``ompl_planner._tree``: ``PlannerData`` read vertex
    by vertex), which happens after the solve and is outside ``PlanResult.planning_time``; the
-   copy is also timed on its own (its wrapper's CPU, counted per plan). The solve alone (wall
-   time, ``planning_time`` against the bare solve) is printed as well. Target: the whole-call
-   ratio navstack / bare <= 1.2.
+   copy is also timed on its own (its wrapper's CPU, summed over the call's plans). The solve
+   alone (wall time, ``planning_time`` against the bare solve) is printed as well. Target:
+   the whole-call ratio navstack / bare <= 1.2.
 2. RRT* path length after a 1 s budget (``--rrtstar-seeds`` seeds, margin 0 so the planner's
    free space is the obstacles grown by r) against the true shortest path on the same map,
    computed as a visibility graph over the obstacles grown by r (rounded corners approximated
@@ -192,6 +192,7 @@ def main() -> None:
     cfg = PlannerConfig(algorithm="rrt", range=RANGE, margin=margin, simplify=False)
 
     ours, bare, ours_cpu, bare_cpu, copy = [], [], [], [], []
+    n_copies = 0
     for seed in range(args.seeds):  # interleaved, best of 3 per seed: load spikes hit both alike
         t_ours, t_bare, c_ours, c_bare, c_copy = (math.inf,) * 5
         for _ in range(3):
@@ -202,7 +203,8 @@ def main() -> None:
                 res = plan_map(spec, cfg, seed=seed)
                 c_ours = min(c_ours, time.process_time() - c0)
             assert res.solved
-            c_copy = min(c_copy, spent["_tree"] / calls["_tree"])
+            c_copy = min(c_copy, spent["_tree"])  # every copy of this plan_map call
+            n_copies = max(n_copies, calls["_tree"])
             t_ours = min(t_ours, res.planning_time)
             t, c, exact = bare_rrt(spec, seed, spec.robot_radius + margin)
             assert exact
@@ -219,7 +221,8 @@ def main() -> None:
     print("  the bare baseline's validity checks are Python callbacks too, as navstack's are):")
     print(
         f"  whole call, CPU: navstack.mission.plan_map median {1000 * mc_ours:7.2f} ms, "
-        f"of which plan()'s tree copy {1000 * m_copy:.2f} ms ({100 * m_copy / mc_ours:.0f} %)"
+        f"of which plan()'s tree copy {1000 * m_copy:.2f} ms ({100 * m_copy / mc_ours:.0f} %; "
+        f"at most {n_copies} plan() call(s) per plan_map)"
     )
     print(f"  whole call, CPU: bare OMPL + FCL          median {1000 * mc_bare:7.2f} ms")
     verdict = "met" if mc_ours <= 1.2 * mc_bare else "NOT met"
