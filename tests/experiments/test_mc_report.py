@@ -213,6 +213,22 @@ def test_report_cli_writes_markdown_html_figures_and_csv(results: Path, tmp_path
     assert len(table) == 6 and {"trial_index", "seed_sim", "min_clearance_minus_r"} <= set(table[0])
 
 
+def test_parquet_export_holds_the_csv_rows(results: Path, tmp_path: Path) -> None:
+    import pyarrow.parquet as pq
+
+    csv_path, pq_path = tmp_path / "rows.csv", tmp_path / "rows.parquet"
+    argv = ["report", str(results), "--out", str(tmp_path / "rep")]
+    assert _cli([*argv, "--csv", str(csv_path), "--parquet", str(pq_path)]) == 0
+    table = pq.read_table(pq_path).to_pylist()
+    with open(csv_path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(table) == len(rows) == 6
+    assert [r["trial_index"] for r in table] == [int(r["trial_index"]) for r in rows]
+    assert [r["min_clearance_minus_r"] for r in table] == [
+        float(r["min_clearance_minus_r"]) for r in rows
+    ]
+
+
 def test_report_of_an_unknown_spec_is_a_one_line_error(results: Path, tmp_path: Path) -> None:
     with pytest.raises(Exception, match=r"no spec 'nope'; stored: report_test$"):
         _cli(["report", str(results), "--out", str(tmp_path), "--spec", "nope"])
