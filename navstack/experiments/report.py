@@ -236,11 +236,23 @@ def _median_iqr(a: NDArray[np.float64], scale: float = 1.0, digits: int = 1) -> 
     return f"{q2:.{digits}f} [{q1:.{digits}f}, {q3:.{digits}f}]"
 
 
+def _pct(fraction: float) -> str:
+    """A fraction as a percentage with the digits it needs: one decimal, two significant digits
+    below 1 % (a Wilson bound of 0 in 10,000 trials is 0.038 %, not 0.0 %), two decimals
+    between 99.9 and 100 %."""
+    v = 100.0 * fraction
+    if 0.0 < v < 1.0:
+        return f"{v:.2g}"
+    if 99.9 < v < 100.0:
+        return f"{v:.2f}"
+    return f"{v:.1f}"
+
+
 def success_text(g: GroupStats) -> str:
     """``97.3 % [96.1, 98.1]`` (success rate and Wilson 95 % interval, percent)."""
     if g.ran == 0:
         return "–"
-    return f"{100 * g.success_rate:.1f} % [{100 * g.success_low:.1f}, {100 * g.success_high:.1f}]"
+    return f"{_pct(g.success_rate)} % [{_pct(g.success_low)}, {_pct(g.success_high)}]"
 
 
 SUMMARY_HEADER = (
@@ -353,9 +365,9 @@ def claim_text(groups: Sequence[GroupStats]) -> str:
     verdict = "holds" if v == 0 else "FAILS"
     low, high = wilson_interval(v, n)
     rate = (
-        f"violation rate below {100 * high:.1f} % (Wilson 95 % upper bound)"
+        f"violation rate below {_pct(high)} % (Wilson 95 % upper bound)"
         if v == 0
-        else f"violation rate {100 * v / n:.1f} % [{100 * low:.1f}, {100 * high:.1f}]"
+        else f"violation rate {_pct(v / n)} % [{_pct(low)}, {_pct(high)}]"
     )
     return (
         f"{head}{v} violation(s) in {n} trial(s) ({rate}), worst min clearance − r = "
