@@ -434,8 +434,8 @@ def export_csv(rows: Iterable[Mapping[str, Any]], path: str | Path) -> int:
 def export_parquet(rows: Iterable[Mapping[str, Any]], path: str | Path) -> bool:
     """Write trial rows to a Parquet file if ``pyarrow`` is installed; return whether it was."""
     try:
-        import pyarrow as pa  # type: ignore[import-not-found,unused-ignore]
-        import pyarrow.parquet as pq  # type: ignore[import-not-found,unused-ignore]
+        import pyarrow as pa  # type: ignore[import-not-found,import-untyped,unused-ignore]
+        import pyarrow.parquet as pq  # type: ignore[import-not-found,import-untyped,unused-ignore]
     except ImportError:
         return False
     rows = list(rows)
