@@ -8,8 +8,11 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
+from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.kernels.jit import kernel
+from navstack.kernels.scalar import dist_rows
 from navstack.world.fcl_world import Clearance, World
 
 
@@ -126,18 +129,66 @@ class RangeSensor:
         if rng is None:
             raise ConfigError("a noisy sensor needs a numpy.random.Generator")
         dim = len(position)
+        points = np.array([c.point for c in exact], dtype=float)
+        noisy = np.empty_like(points)
+        dist = np.empty(len(exact))
+        here = np.asarray(position, dtype=float)
+        noisy_points(rng, points, here, float(eta), 1.0 / dim, noisy, dist)
         out = []
-        for c in exact:
-            v = rng.normal(size=dim)
-            v *= eta * rng.uniform() ** (1.0 / dim) / max(float(np.linalg.norm(v)), 1e-300)
-            pt = tuple(float(a + b) for a, b in zip(c.point, v, strict=True))
-            d = math.dist(pt, position)
+        for j in np.argsort(dist, kind="stable"):  # nearest first, ties in range order
+            c = exact[int(j)]
+            pt = tuple(noisy[j].tolist())
             if moving:
-                out.append(Detection(pt, d, c.obstacle_id, c.piece, _vel(world, c)))
+                out.append(Detection(pt, float(dist[j]), c.obstacle_id, c.piece, _vel(world, c)))
             else:
-                out.append(Detection(pt, d, c.obstacle_id, c.piece))
-        out.sort(key=lambda det: det.distance)
+                out.append(Detection(pt, float(dist[j]), c.obstacle_id, c.piece))
         return SensorReading(tuple(out), exact)
+
+
+@kernel
+def noisy_points(
+    rng: np.random.Generator,
+    exact: NDArray[np.float64],
+    p: NDArray[np.float64],
+    eta: float,
+    inv_dim: float,
+    out: NDArray[np.float64],
+    dist: NDArray[np.float64],
+) -> None:
+    """The sensor's measurement model: each exact closest point plus a vector drawn uniformly
+    from the ball of radius ``eta`` (``dim`` normals for its direction, then one uniform for
+    its radius, ``u ** (1 / dim)``).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The run's generator (numba draws the same numbers as NumPy and advances it alike).
+    exact : ndarray, shape (m, dim)
+        Exact closest points, m.
+    p : ndarray, shape (>= dim,)
+        Robot centre, m.
+    eta : float
+        Noise bound, m.
+    inv_dim : float
+        ``1 / dim`` (passed in, so that ``u ** inv_dim`` is the C library's ``pow`` as in
+        CPython, not a square root the compiler would substitute for a constant 0.5).
+    out : ndarray, shape (m, dim)
+        The measured points, m.
+    dist : ndarray, shape (m,)
+        Their distances from ``p``, m (``math.dist``, bit for bit).
+    """
+    m, dim = exact.shape
+    v = np.empty(dim)
+    for j in range(m):
+        s = 0.0
+        for a in range(dim):
+            v[a] = rng.normal()
+        for a in range(dim):
+            s += v[a] * v[a]
+        scale = eta * rng.uniform() ** inv_dim / max(math.sqrt(s), 1e-300)
+        for a in range(dim):
+            out[j, a] = exact[j, a] + v[a] * scale
+        dist[j] = dist_rows(out[j], p, dim)
 
 
 def _vel(world: World, c: Clearance) -> tuple[float, ...]:

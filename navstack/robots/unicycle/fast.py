@@ -39,7 +39,7 @@ from navstack.kernels.scalar import hypot2
 from navstack.robots.unicycle import shared_kernel as sk
 from navstack.robots.unicycle.model import Unicycle, UnicycleState, se2_pose
 from navstack.robots.unicycle.shared import ControllerMemory, SharedController
-from navstack.sensors.range_sensor import RangeSensor
+from navstack.sensors.range_sensor import RangeSensor, noisy_points
 from navstack.sequencing.follower import PathFollower, follow_progress, follow_step, follow_to_go
 from navstack.sequencing.navigator import Navigator, replan_stall
 from navstack.sim.loop import Simulation, StaticGoal
@@ -323,15 +323,7 @@ def run_ticks(
         # that a tick left to Python has not advanced the generator
         eta = fs[F_NOISE]
         if eta > 0.0 and m > 0:
-            for j in range(m):
-                v0 = rng.normal()
-                v1 = rng.normal()
-                u = rng.uniform()
-                scale = eta * u ** fs[F_INV_DIM] / max(math.sqrt(v0 * v0 + v1 * v1), 1e-300)
-                nx = out_pt[j, 0] + v0 * scale
-                ny = out_pt[j, 1] + v1 * scale
-                noisy[j, 0], noisy[j, 1] = nx, ny
-                noisy_d[j] = hypot2(nx - x, ny - y)
+            noisy_points(rng, out_pt[:m, :2], here, eta, fs[F_INV_DIM], noisy[:m], noisy_d[:m])
             order = np.argsort(noisy_d[:m], kind="mergesort")  # stable, as list.sort
             for j in range(m):
                 o = order[j]

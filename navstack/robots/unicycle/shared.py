@@ -91,7 +91,7 @@ from numpy.typing import NDArray
 from navstack.errors import ConfigError
 from navstack.robots.unicycle import shared_kernel as sk
 from navstack.robots.unicycle.closing import check_horizon
-from navstack.robots.unicycle.guard import GuardConfig
+from navstack.robots.unicycle.guard import GuardConfig, detection_arrays
 from navstack.robots.unicycle.laws import SaturationLaw, SensorNoiseLaw, TrackingLaw
 from navstack.robots.unicycle.model import UnicycleCommand, UnicycleState
 from navstack.robots.unicycle.shared_kernel import (
@@ -419,17 +419,9 @@ class SharedController:
         info : ControlInfo
             ζ, V, ε and the rest, for recording.
         """
-        n = len(detections)
-        pts = np.empty((n, 2))
-        dist = np.empty(n)
-        vel = np.zeros((n, 2))
-        keys = np.empty(n, dtype=np.int64)
+        pts, dist, vel = detection_arrays(detections)
         key_of = self.key_of
-        for i, det in enumerate(detections):
-            pt, vo = det.point, det.velocity
-            pts[i, 0], pts[i, 1], dist[i] = pt[0], pt[1], det.distance
-            vel[i, 0], vel[i, 1] = vo[0], vo[1]
-            keys[i] = key_of(det.obstacle_id, det.piece)
+        keys = np.array([key_of(d.obstacle_id, d.piece) for d in detections], dtype=np.int64)
         has_gv = goal_velocity is not None
         gv = (
             (float(goal_velocity[0]), float(goal_velocity[1]))

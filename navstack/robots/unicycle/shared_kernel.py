@@ -375,7 +375,7 @@ def _avoidance_target(
     g = obstacle_vector((x, y), (pts[i0, 0], pts[i0, 1]))
     proj = project(null_space_projection(g), (gsx, gsy))  # (2.8)
     norm = hypot2(proj[0], proj[1])
-    floor = min(hypot2(gsx, gsy), cp[P_MIN_LOOKAHEAD])
+    floor = min(reach, cp[P_MIN_LOOKAHEAD])  # reach = |∇φ_s|
     d = hypot2(g[0], g[1])
     tan_x, tan_y = -g[1] / d, g[0] / d  # counter-clockwise about the obstacle point
     if norm > 1e-9 * max(1.0, floor):
@@ -403,11 +403,7 @@ def _avoidance_target(
         flip = v_tan > 0.0  # a moving piece: pass behind it
     elif kept != 0:
         flip = kept == -ccw  # keep going round the way we went round this piece
-    elif (
-        m_zeta == 1
-        and norm < AMBIGUOUS * hypot2(gsx, gsy)
-        and (m_tx - x) * ux + (m_ty - y) * uy < 0.0
-    ):
+    elif m_zeta == 1 and norm < AMBIGUOUS * reach and (m_tx - x) * ux + (m_ty - y) * uy < 0.0:
         flip = True  # nearly head-on at a new primary piece: keep last tick's direction
     for k in range(2):
         first = k == 0
