@@ -254,13 +254,14 @@ def faults_from_mapping(data: Mapping[str, object]) -> FaultConfig:
     return FaultConfig(**kw)
 
 
-def parse_fault_option(text: str) -> tuple[str, float | int]:
-    """``"dropout=5"`` -> ``("dropout", 5)`` (the CLI's ``--fault``).
+def parse_fault_option(text: str) -> tuple[str, float | int | bool]:
+    """``"dropout=5"`` -> ``("dropout", 5)`` (the CLI's ``--fault``); a flag fault takes
+    ``true``/``false`` (or 1/0): ``"disturbance_hold=true"`` -> ``("disturbance_hold", True)``.
 
     Raises
     ------
     ConfigError
-        Not ``NAME=NUMBER``, or an unknown name.
+        Not ``NAME=NUMBER`` (``NAME=true|false`` for a flag), or an unknown name.
     """
     name, sep, value = text.partition("=")
     name = name.strip()
@@ -268,6 +269,11 @@ def parse_fault_option(text: str) -> tuple[str, float | int]:
         raise ConfigError(f"fault {text!r}: expected NAME=VALUE, e.g. dropout=5")
     if name not in FAULT_NAMES:
         raise ConfigError(unknown_name_message("fault", name, list(FAULT_NAMES)))
+    if name in _FLAGS:
+        flag = value.strip().lower()
+        if flag not in ("true", "false", "1", "0"):
+            raise ConfigError(f"fault {name}: expected true or false, got {value.strip()!r}")
+        return name, flag in ("true", "1")
     try:
         number = float(value)
     except ValueError:

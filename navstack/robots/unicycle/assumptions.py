@@ -227,7 +227,8 @@ def check_unicycle(
     dt = run.sim.dt
     if run.disturbance_bound > alpha:
         out.append(f"disturbance: |δ| <= α needs {run.disturbance_bound:g} <= {alpha:g}")
-    if run.sensor_noise > a.noise_fraction * r:
+    # relative slack: 0.1 * 0.35 is 0.034999999999999996, and 0.035 m is the stated 0.1 r
+    if run.sensor_noise > a.noise_fraction * r * (1.0 + 1e-12):
         out.append(
             f"sensor noise: {run.sensor_noise:g} m exceeds {a.noise_fraction:g} r ="
             f" {a.noise_fraction * r:g} m"

@@ -17,8 +17,20 @@ a disturbance bounded by (δ̄_1, δ̄_2, δ̄_3) the displacement along -n_i is
 
 (the arc departs from its tangent by at most |ν| t (|ω| t)/2). Requiring that to be at most
 γ h_i gives an interval of admissible ν for every piece; the guard clamps the nominal ν into
-their intersection and leaves ω alone. Non-convex obstacles are split into convex pieces by
-the world, and every piece in sensor range is constrained, so the bound holds for the union.
+their intersection and leaves ω alone.
+
+When that intersection is empty (pieces on opposite sides, each near its region, and a
+disturbance that may push toward either: the worst case differs per piece) the guard relaxes
+the rate before it gives up: it retries with γ doubled, up to γ = 1, and takes the first γ
+whose intersection is not empty. Safety needs only ``h_i(t) >= 0``; any γ <= 1 keeps
+``h_i(t) >= (1 - γ) h_i(0) >= 0`` over the tick, so the relaxed condition is still the
+discrete-time guarantee, with a faster permitted approach for that tick only. The smallest
+such γ is taken so that the approach stays as gradual as the pieces allow. Only when even
+γ = 1 leaves no speed (both pieces within about one tick's worst-case push of their regions)
+does the guard take the speed with the smallest worst-case violation.
+
+Non-convex obstacles are split into convex pieces by the world, and every piece in sensor
+range is constrained, so the bound holds for the union.
 
 Moving pieces (translation at the detection's velocity ``v_o``, constant over the tick): the
 distance to the moved piece is still convex in the relative position, so
@@ -143,8 +155,9 @@ def guard_kernel(
     Returns
     -------
     speed : float
-        The forward speed closest to ``v`` that keeps every piece's condition, m/s; when no
-        speed does, the one with the smallest worst-case violation.
+        The forward speed closest to ``v`` that keeps every piece's condition at γ, or else at
+        the smallest relaxed γ <= 1 that admits a speed, m/s; when none does, the one with the
+        smallest worst-case violation at γ = 1.
     n_binding : int
         How many entries of ``binding`` are filled.
     """
@@ -156,7 +169,7 @@ def guard_kernel(
     eta = noise_bound
     a0 = (abs(omega) + angular_bound) * dt / 2.0
     lo, hi = -v_limit, v_limit
-    rows = np.empty((n, 3))
+    rows = np.empty((n, 4))  # c, a, b at γ, max(h, 0) / dt
     m = 0
     nb = 0
     feasible = True
@@ -171,7 +184,8 @@ def guard_kernel(
         vx, vy = velocities[i, 0], velocities[i, 1]
         if vx or vy:  # a moving piece: its tangent half-plane closes in at n · v_o
             b -= ((px - points[i, 0]) * vx + (py - points[i, 1]) * vy) / d
-        rows[m, 0], rows[m, 1], rows[m, 2] = c, a, b
+        # h / dt for the relaxed rate; a piece already inside (h < 0) keeps its γ recovery
+        rows[m, 0], rows[m, 1], rows[m, 2], rows[m, 3] = c, a, b, max(d - r - eta, 0.0) / dt
         m += 1
         if v * c + abs(v) * a > b:
             binding[nb] = i
@@ -183,7 +197,22 @@ def guard_kernel(
         lo, hi = max(lo, ilo), min(hi, ihi)
     if feasible and lo <= hi:
         return min(max(v, lo), hi), nb
-    # no admissible speed: the candidate with the smallest worst violation (first of ties)
+    # empty at γ: relax the rate, doubling up to γ = 1 (any γ <= 1 keeps h >= 0; module doc)
+    g = gamma
+    while g < 1.0:
+        g = min(1.0, 2.0 * g)
+        rlo, rhi = -v_limit, v_limit
+        ok_all = True
+        for k in range(m):
+            ok, ilo, ihi = _interval(rows[k, 0], rows[k, 1], rows[k, 2] + (g - gamma) * rows[k, 3])
+            if not ok:
+                ok_all = False
+                break
+            rlo, rhi = max(rlo, ilo), min(rhi, ihi)
+        if ok_all and rlo <= rhi:
+            return min(max(v, rlo), rhi), nb
+    # no admissible speed even at γ = 1: the candidate with the smallest worst violation of
+    # the γ = 1 rows, the deepest worst-case entry over the tick (first of ties)
     best, best_worst = 0.0, math.inf
     for j in range(5):
         u = (0.0, -v_limit, v_limit, lo, hi)[j]
@@ -191,7 +220,8 @@ def guard_kernel(
             continue
         worst = -math.inf
         for k in range(m):
-            worst = max(worst, u * rows[k, 0] + abs(u) * rows[k, 1] - rows[k, 2])
+            b1 = rows[k, 2] + (1.0 - gamma) * rows[k, 3]
+            worst = max(worst, u * rows[k, 0] + abs(u) * rows[k, 1] - b1)
         if worst < best_worst:
             best, best_worst = u, worst
     return best, nb

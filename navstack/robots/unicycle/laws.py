@@ -241,3 +241,43 @@ LAWS.register("saturation")(SaturationLaw)
 def make_law(name: str) -> TrackingLaw:
     """A law by registry name (``"sensor_noise"`` or ``"saturation"``) with the thesis's gains."""
     return LAWS.get(name)()
+
+
+def ultimate_radius(law: TrackingLaw, forward_bound: float) -> float:
+    """The goal distance at which a forward push held at its bound balances the law, m.
+
+    The laws are ultimately bounded, not asymptotically stable, under a disturbance (thesis
+    (2.20), (2.27)): with a static goal (ν_d = ω_d = 0) the forward command on the goal's
+    axis, ``ν(ε_x) = law.command((ε_x, 0, 0), 0, 0)[0]``, grows from 0, and a forward
+    disturbance held at ``forward_bound`` stops the robot where ``ν(ε_x) = forward_bound``:
+    short of the goal by that ``ε_x``. For the thesis's gains this is 3.6 mm at δ̄ = 0.03
+    and 0.168 m at 0.3 for (2.25), 9.1 mm and 0.091 m for (2.19).
+
+    Parameters
+    ----------
+    law : TrackingLaw
+        The tracking law (its own ``command`` is evaluated: one source for the equation).
+    forward_bound : float
+        The held forward disturbance, m/s (>= 0).
+
+    Returns
+    -------
+    float
+        That ``ε_x``, m (bisection to 1e-9 m on ``[0, 1000]``); 0 for no disturbance; ``inf``
+        when the law's forward command never reaches ``forward_bound`` there (the push
+        outruns the law).
+    """
+    if not (math.isfinite(forward_bound) and forward_bound >= 0.0):
+        raise ConfigError(f"forward_bound must be a finite number >= 0, got {forward_bound}")
+    if forward_bound == 0.0:
+        return 0.0
+    lo, hi = 0.0, 1000.0
+    if law.command((hi, 0.0, 0.0), 0.0, 0.0)[0] < forward_bound:
+        return math.inf
+    while hi - lo > 1e-9:
+        mid = 0.5 * (lo + hi)
+        if law.command((mid, 0.0, 0.0), 0.0, 0.0)[0] < forward_bound:
+            lo = mid
+        else:
+            hi = mid
+    return hi

@@ -9,7 +9,7 @@ from a :class:`~navstack.world.MapSpec` and runs it in the one closed loop
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from numbers import Integral
 
 import numpy as np
@@ -19,7 +19,7 @@ from navstack.registry import Registry, unknown_name_message
 from navstack.robots.unicycle.closing import check_horizon
 from navstack.robots.unicycle.faults import FaultySensor, held, wrap_unicycle_layer
 from navstack.robots.unicycle.guard import GuardConfig
-from navstack.robots.unicycle.laws import LAWS, make_law
+from navstack.robots.unicycle.laws import LAWS, make_law, ultimate_radius
 from navstack.robots.unicycle.layer import AvoidanceLayer
 from navstack.robots.unicycle.layers import (
     APFConfig,
@@ -228,6 +228,27 @@ def build_controller(spec: MapSpec, run: RunSpec) -> AvoidanceLayer:
     return LAYERS.get(run.layer)(spec, run)
 
 
+GOAL_SLACK = 1.25
+"""Factor on the law's ultimate radius in :func:`goal_tolerance`: it covers a lateral offset
+ε_y of up to 0.75 ε_x at the balance point (√(1 + 0.75²) = 1.25), which the laws do not
+remove with a static goal (ν_d = 0 leaves ε_y out of the turn rate)."""
+
+
+def goal_tolerance(run: RunSpec) -> float:
+    """The goal tolerance a run ends on, m: the configured ``run.sim.goal_tolerance``, or
+    :data:`GOAL_SLACK` times the law's ultimate radius at the stated forward disturbance
+    bound when that is larger (:func:`~navstack.robots.unicycle.laws.ultimate_radius`: a
+    push held at the bound stops the robot that far short of the goal, so a smaller
+    tolerance can never be met). Only large bounds widen the default 0.1 m: for the thesis's
+    gains from δ̄ ≈ 0.236 m/s for (2.25) and 0.264 m/s for (2.19); at δ̄ = 0.3 the tolerance
+    is 1.25 × 0.168 = 0.21 m and 1.25 × 0.091 = 0.114 m. A bound the law cannot balance
+    leaves the tolerance as it is."""
+    forward = thesis_disturbance(run.law, run.disturbance_bound).forward
+    radius = GOAL_SLACK * ultimate_radius(make_law(run.law), forward)
+    tol = run.sim.goal_tolerance
+    return radius if math.isfinite(radius) and radius > tol else tol
+
+
 def run_unicycle(
     spec: MapSpec, run: RunSpec | None = None, goal: GoalSource | None = None
 ) -> SimResult:
@@ -263,8 +284,15 @@ def run_unicycle(
         goal=goal if goal is not None else spec.goal,
         disturbance=disturbance,
         rng=rng,
-        config=run.sim,
+        config=_sim_config(run),
     )
+
+
+def _sim_config(run: RunSpec) -> SimConfig:
+    """``run.sim`` with the goal tolerance of :func:`goal_tolerance` (the same object when
+    that is the configured one)."""
+    tol = goal_tolerance(run)
+    return run.sim if tol == run.sim.goal_tolerance else replace(run.sim, goal_tolerance=tol)
 
 
 def _faulted_parts(spec: MapSpec, run: RunSpec) -> tuple[AvoidanceLayer, RangeSensor, Disturbance]:

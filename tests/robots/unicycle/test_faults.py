@@ -85,6 +85,10 @@ def test_bad_fault_values_are_one_line_errors(kw: dict[str, Any], message: str) 
 def test_fault_options_parse_and_name_what_is_wrong() -> None:
     assert parse_fault_option("dropout=5") == ("dropout", 5)
     assert parse_fault_option("noise=2.5") == ("noise", 2.5)
+    assert parse_fault_option("disturbance_hold=true") == ("disturbance_hold", True)
+    assert parse_fault_option("dropout_hold=0") == ("dropout_hold", False)
+    with pytest.raises(ConfigError, match="expected true or false"):
+        parse_fault_option("disturbance_hold=yes please")
     with pytest.raises(ConfigError, match="did you mean 'latency'"):
         parse_fault_option("latncy=2")
     with pytest.raises(ConfigError, match="expected NAME=VALUE"):

@@ -295,6 +295,72 @@ def test_avoidance_region_never_entered(case: Case) -> None:
     assert margin >= -TOLERANCE, f"entered the avoidance region by {-margin:.4g} m"
 
 
+@st.composite
+def squeeze_cases(draw: st.DrawFn) -> Case:
+    """The robot between two pieces at the smallest spacing assumption 6 allows (surfaces
+    ``spacing_factor * r`` to ``+ 0.3 m`` apart), facing either, its goal past them, under a
+    disturbance held at up to the controller's α = 0.3 (the saturation law: no lateral slip).
+    Where a held push meets pieces on both sides the guard's rate-κ interval can be empty."""
+    r = draw(_fin(0.15, 0.5))
+    # at least 2 (r + start margin): a start between them must exist
+    gap = max(ASSUME.spacing_factor * r, 2 * (r + ASSUME.start_margin)) + draw(_fin(0.01, 0.3))
+    dt = draw(st.sampled_from([0.005, 0.01, 0.02]))
+    bound = draw(_fin(0.0, 0.3))
+    hysteresis = draw(_fin(0.02, 0.3))
+    v_limit = draw(_fin(0.3, 2.0))
+    # a wall (box) on the right, a circle or a second box on the left, gap between surfaces
+    wall = Box(id="wall", center=(gap / 2 + 1.0, 0.0), size=(2.0, 4.0), yaw=0.0)
+    left_r = draw(_fin(0.2, 1.0))
+    left: Obstacle = (
+        Circle(id="left", center=(-gap / 2 - left_r, draw(_fin(-0.3, 0.3))), radius=left_r)
+        if draw(st.booleans())
+        else Box(id="left", center=(-gap / 2 - 0.5, 0.0), size=(1.0, 3.0), yaw=0.0)
+    )
+    x0 = draw(_fin(-1.0, 1.0)) * (gap / 2 - r - ASSUME.start_margin - 5e-3)
+    spec = MapSpec(
+        name="squeeze",
+        dim=2,
+        bounds_low=(-4.0, -4.0),
+        bounds_high=(4.0, 6.0),
+        robot_radius=r,
+        start=(x0, 0.0),
+        start_heading=math.radians(draw(_fin(-180.0, 180.0))),
+        goal=(draw(_fin(-0.5, 0.5)) * (gap / 2 - r), 4.5),
+        obstacles=(wall, left),
+    )
+    validate_map(spec)
+    need = r + hysteresis + (v_limit + bound) * dt
+    run = RunSpec(
+        law="saturation",
+        seed=draw(st.integers(0, 2**31 - 1)),
+        disturbance_bound=bound,
+        sensor_range=need + draw(_fin(0.0, 2.0)),
+        sensor_noise=0.0,
+        hysteresis=hysteresis,
+        sim=SimConfig(dt=dt, duration=6.0),
+        robot=replace(RunSpec().robot, v_limit=v_limit),
+    )
+    signs = draw(st.sampled_from([-1.0, 1.0])), draw(st.sampled_from([-1.0, 1.0]))
+    case = Case(spec=spec, run=run, mode="constant", direction=(signs[0], 0.0, signs[1]))
+    assume(not check_unicycle(spec, run, ASSUME, case.disturbance()))
+    return case
+
+
+@settings(
+    max_examples=max(EXAMPLES // 2, 30),
+    deadline=None,
+    derandomize=_ENV is None,
+    database=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+)
+@given(squeeze_cases())
+def test_held_push_between_two_pieces_never_enters(case: Case) -> None:
+    """Between two pieces at the minimum spacing with a held push toward either: the guard
+    relaxes its rate (γ up to 1) rather than give up, and the robot stays out."""
+    margin = simulate_case(case)
+    assert margin >= -TOLERANCE, f"entered the avoidance region by {-margin:.4g} m"
+
+
 def _map_yaml(spec: MapSpec) -> dict[str, Any]:
     """The map-file form of ``spec`` (angles in degrees)."""
     obs: list[dict[str, Any]] = []
