@@ -4,14 +4,19 @@ expected exit code and one-line message, with no traceback and no crash.
 Each case is a ``navstack`` command line over hostile or careless files (maps, planner
 presets, Monte Carlo specs, experiment specs, databases) or options, run as a subprocess
 (``sys.executable -m navstack``) in a fresh copy of the corpus folder, so a segfault shows as
-a negative return code instead of killing pytest. The cases run concurrently once per session
-(:func:`outcomes`); the parametrised test checks each one.
+a negative return code instead of killing pytest. The first case runs as exactly that; the
+others are forked from warm copies of it (``tests/hostile_zygote.py``: the interpreter's
+start-up and navstack's imports, about 1.5 CPU-s of each case, are paid once per copy), each
+child still its own process with its own exit code, output files and signals. The cases run
+concurrently once per session (:func:`outcomes`); the parametrised test checks each one.
 """
 
 from __future__ import annotations
 
 import fcntl
+import json
 import os
+import queue
 import shutil
 import subprocess
 import sys
@@ -35,6 +40,10 @@ TIMEOUT = 30.0
 TIMED_OUT = 1000
 """The exit code recorded for a case that ran past :data:`TIMEOUT` (and was killed)."""
 
+ZYGOTE = ROOT / "tests" / "hostile_zygote.py"
+COPIES = 2
+"""Warm processes the cases are forked from (they run one case at a time each)."""
+
 
 @dataclass(frozen=True)
 class Outcome:
@@ -56,27 +65,67 @@ def _generate(kind: str, tmp: Path) -> None:
         raise ValueError(kind)
 
 
-def _run(case: dict[str, Any], pycache: Path) -> Outcome:
+def _env(pycache: Path) -> dict[str, str]:
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "MPLBACKEND": "Agg"}
+    # byte code compiled once for the session, outside the repository
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    env["PYTHONPYCACHEPREFIX"] = str(pycache)
+    return env
+
+
+class _Zygote:
+    """One warm ``tests/hostile_zygote.py`` process: :meth:`run` forks a case from it."""
+
+    def __init__(self, pycache: Path) -> None:
+        self.proc = subprocess.Popen(
+            [sys.executable, str(ZYGOTE)],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            text=True,
+            env=_env(pycache),
+            cwd=ROOT,
+        )
+
+    def run(self, cwd: Path, args: list[str], scratch: Path) -> Outcome:
+        out, err = scratch / "stdout.txt", scratch / "stderr.txt"
+        req = {"cwd": str(cwd), "args": args, "stdout": str(out), "stderr": str(err)}
+        assert self.proc.stdin is not None and self.proc.stdout is not None
+        self.proc.stdin.write(json.dumps({**req, "timeout": TIMEOUT}) + "\n")
+        self.proc.stdin.flush()
+        reply = json.loads(self.proc.stdout.readline())
+        text = [p.read_bytes().decode("utf-8", errors="replace") for p in (out, err)]
+        if reply["code"] is None:
+            return Outcome(TIMED_OUT, text[0], f"timed out after {TIMEOUT} s")
+        return Outcome(int(reply["code"]), text[0], text[1])
+
+    def close(self) -> None:
+        assert self.proc.stdin is not None
+        self.proc.stdin.close()
+        self.proc.wait(timeout=30)
+
+
+def _run(case: dict[str, Any], pycache: Path, zygote: _Zygote | None = None) -> Outcome:
+    """Run one case in a fresh copy of the corpus: forked from ``zygote``, or (None) as
+    ``python -m navstack`` in a new interpreter."""
     with tempfile.TemporaryDirectory() as d:
-        work, tmp = Path(d) / "corpus", Path(d) / "tmp"
+        work, tmp, scratch = Path(d) / "corpus", Path(d) / "tmp", Path(d) / "out"
         shutil.copytree(CORPUS, work)
         tmp.mkdir()
+        scratch.mkdir()
         if "generate" in case:
             _generate(case["generate"], tmp)
         args = [str(a).replace("{tmp}", str(tmp)) for a in case["args"]]
-        env = {**os.environ, "PYTHONPATH": str(ROOT), "MPLBACKEND": "Agg"}
-        # byte code compiled once for the session, outside the repository
-        env.pop("PYTHONDONTWRITEBYTECODE", None)
-        env["PYTHONPYCACHEPREFIX"] = str(pycache)
         lock_fd = None
         if "lock" in case:  # another batch holds the database
             lock_fd = os.open(work / case["lock"], os.O_RDONLY)
             fcntl.flock(lock_fd, fcntl.LOCK_EX)
         try:
+            if zygote is not None:
+                return zygote.run(work, args, scratch)
             proc = subprocess.run(
                 [sys.executable, "-m", "navstack", *args],
                 cwd=work,
-                env=env,
+                env=_env(pycache),
                 capture_output=True,
                 text=True,
                 errors="replace",
@@ -92,13 +141,29 @@ def _run(case: dict[str, Any], pycache: Path) -> Outcome:
 
 @pytest.fixture(scope="session")
 def outcomes(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Outcome]]:
-    """Every case, run four at a time."""
+    """Every case: the first as a new interpreter (it also compiles the byte code the others
+    re-use), the rest forked from :data:`COPIES` warm processes, one case each at a time."""
     pycache = tmp_path_factory.mktemp("pycache")
-    _run(CASES[0], pycache)  # compiles the byte code the others re-use
-    with ThreadPoolExecutor(max_workers=4) as pool:
-        runs = pool.map(lambda case: _run(case, pycache), CASES)
-        results = dict(zip((c["id"] for c in CASES), runs, strict=True))
-    yield results
+    first = _run(CASES[0], pycache)
+    zygotes: queue.Queue[_Zygote] = queue.Queue()
+    started = [_Zygote(pycache) for _ in range(COPIES)]
+    for z in started:
+        zygotes.put(z)
+
+    def forked(case: dict[str, Any]) -> Outcome:
+        z = zygotes.get()
+        try:
+            return _run(case, pycache, z)
+        finally:
+            zygotes.put(z)
+
+    try:
+        with ThreadPoolExecutor(max_workers=COPIES) as pool:
+            runs = [first, *pool.map(forked, CASES[1:])]
+    finally:
+        for z in started:
+            z.close()
+    yield dict(zip((c["id"] for c in CASES), runs, strict=True))
 
 
 def test_corpus_is_large_and_covers_every_category() -> None:
