@@ -15,10 +15,13 @@ r); the rest below come from what the guard's proof and the switch need. Each is
    (:func:`~navstack.robots.unicycle.scenario.
    build_controller`), so the guard assumes exactly what the simulation draws. Measured
    against it (the Monte Carlo studies state their claim within δ̄ instead): drawn afresh
-   each tick at 0.3 the robot stayed out (``liveness_disturbance*``), but *held* at ±0.3 for
-   the whole run it entered, 1 of 75 trials on the obstacle field (``faults_held_unicycle``,
-   −8.5 mm) and 7 of 18 with circles on the plan (``bug_trap_stress``, −6.2 cm); held at
-   0.03 none did. So this check admits held disturbances the claim does not survive.
+   each tick at 0.3 the robot stayed out (``liveness_disturbance*``), and *held* at ±0.3
+   with the guard told 0.3 it stays out too (``held_alpha_*`` studies) since the guard
+   relaxes its rate instead of giving up between two pieces (:mod:`~navstack.robots.
+   unicycle.guard`; before that, 1 of 40 held trials with circles on the Bug Trap plan
+   entered by 1.9 cm between a wall ahead and a circle behind). The entries of
+   ``faults_held_unicycle`` (−8.5 mm) and ``bug_trap_stress`` (−6.2 cm) at "10 x" are a
+   different case, outside this check: the guard is told δ̄ = 0.03 while 0.3 is realised.
    **No lateral slip** (thesis section 2.1, the non-holonomic constraint ``ν_l = 0``; its
    sensor-noise runs of Fig 3.1 draw ``|δ_2| <= 0.03``, which this package realises as a real
    sideways velocity): the physical lateral disturbance δ̄_2 must not exceed

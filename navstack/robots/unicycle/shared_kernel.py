@@ -486,6 +486,32 @@ def _has(keys: NDArray[np.int64], key: int) -> bool:
 
 
 @kernel
+def _keep_primary(
+    active: NDArray[np.int64],
+    n_act: int,
+    keys: NDArray[np.int64],
+    dist: NDArray[np.float64],
+    last: int,
+    band: float,
+) -> None:
+    """Hysteresis on the primary piece: last tick's primary (key ``last``), if still active
+    and at most ``band`` (the switch's hysteresis, m) farther than the nearest active piece,
+    is moved to the front of ``active`` (in place; the others keep their order). Without it
+    two pieces at nearly equal distance can take turns as the primary tick by tick, each with
+    its remembered side, and the robot turns back and forth between the two tangents."""
+    if n_act < 2 or keys[active[0]] == last:
+        return
+    for j in range(1, n_act):
+        if keys[active[j]] == last:
+            if dist[active[j]] <= dist[active[0]] + band:
+                kept = active[j]
+                for i in range(j, 0, -1):
+                    active[i] = active[i - 1]
+                active[0] = kept
+            return
+
+
+@kernel
 def shared_step(
     cp: NDArray[np.float64],
     x: float,
@@ -613,6 +639,8 @@ def shared_step(
             if flags[i]:
                 active[n_act] = i
                 n_act += 1
+        if m_zeta == 1 and m_sides[0, 0] >= 0:
+            _keep_primary(active, n_act, keys, dist, m_sides[0, 0], hyst)
         dpx, dpy, mode, side = _avoidance_target(
             cp, x, y, theta, gsx, gsy, pts, dist, vel, keys, active, n_act, reach, m_zeta,
             m_tx, m_ty, m_sides, m_escape,

@@ -20,3 +20,16 @@ field_40_trial43:
   why: 'controller alone (sensor-noise) in a random circle field: the heading swinging
     across the r + hysteresis line of a circle toggled the primary piece every tick
     (a 2-tick limit cycle); stalled'
+field_2000_trial11:
+  disturbance_bound: 0.0001
+  duration: 60.0
+  law: sensor_noise
+  planner: none
+  planner_seed: 0
+  seed: 0
+  trial: liveness_field_2000 trial 11 (spec hash c7e4d3ea84832210), cut to the 11 circles
+    within 14 m of its start and a goal at (15, 15)
+  why: 'controller alone (sensor-noise) in a random circle field: two circles 2.55 m ahead
+    at equal distance (to 5 mm) took turns as the primary piece tick by tick, each with its
+    remembered side, so the robot drove forward and back between the two tangents; stalled.
+    Fixed by a hysteresis on the primary piece (shared_kernel._keep_primary)'

@@ -1,0 +1,85 @@
+bounds:
+  low:
+  - 0.0
+  - 0.0
+  high:
+  - 20.0
+  - 20.0
+dimension: 2
+goal:
+- 15.0
+- 15.0
+name: field_2000_trial11
+obstacles:
+- center:
+  - 6.973019103018299
+  - 11.403522359410456
+  id: field-186
+  radius: 0.7291005697747444
+  type: circle
+- center:
+  - 2.97413839797858
+  - 4.54389606988798
+  id: field-264
+  radius: 0.43287217729869765
+  type: circle
+- center:
+  - 9.801128747823416
+  - 8.777095430481328
+  id: field-320
+  radius: 0.5867616058841323
+  type: circle
+- center:
+  - 15.351153182726643
+  - 3.1855059995519976
+  id: field-339
+  radius: 0.37343593594471014
+  type: circle
+- center:
+  - 11.394792747091548
+  - 2.7729619159186703
+  id: field-640
+  radius: 0.7790496360760808
+  type: circle
+- center:
+  - 2.580934486118636
+  - 7.922308978527351
+  id: field-785
+  radius: 0.6161114776878911
+  type: circle
+- center:
+  - 4.6802100771827515
+  - 5.058247329669424
+  id: field-829
+  radius: 0.34625060178989636
+  type: circle
+- center:
+  - 6.288485732435557
+  - 6.067400545138213
+  id: field-909
+  radius: 0.5071025908659239
+  type: circle
+- center:
+  - 12.956720077172223
+  - 7.582323805340521
+  id: field-1876
+  radius: 0.32518945229410523
+  type: circle
+- center:
+  - 7.809373877361541
+  - 3.172595806066385
+  id: field-1923
+  radius: 0.8856494882274104
+  type: circle
+- center:
+  - 5.692232066138564
+  - 8.99322268256452
+  id: field-1940
+  radius: 0.6023365504726331
+  type: circle
+robot_radius: 0.25
+start:
+  heading_deg: 45.0
+  position:
+  - 1.5
+  - 1.5
