@@ -12,7 +12,13 @@ from navstack.robots.unicycle.assumptions import check_unicycle
 from navstack.robots.unicycle.laws import LAWS
 from navstack.robots.unicycle.model import UnicycleConfig
 from navstack.robots.unicycle.result import SimResult
-from navstack.robots.unicycle.scenario import LAYERS, RunSpec, run_unicycle
+from navstack.robots.unicycle.scenario import (
+    GOAL_SLACK,
+    LAYERS,
+    RunSpec,
+    goal_tolerance,
+    run_unicycle,
+)
 from navstack.sequencing.follower import FollowerConfig
 from navstack.sim.faults import FaultConfig
 from navstack.sim.loop import GoalSource, SimConfig
@@ -97,10 +103,19 @@ class UnicycleKind:
         return run.law if run.layer == "shared" else f"{run.layer}/{run.law}"
 
     def header(self, spec: MapSpec, run: RunSpec) -> str:
-        return (
+        line = (
             f"navstack run: {spec.name} ({spec.source}), unicycle, r = {spec.robot_radius:g} m, "
             f"seed {run.seed}"
         )
+        tol = goal_tolerance(run)
+        if tol != run.sim.goal_tolerance:  # a push held at the bound parks the robot that far
+            line += (
+                f"\n  goal tolerance {tol:.3g} m: {GOAL_SLACK:g} x the {run.law} law's ultimate"
+                f" radius at disturbance bound {run.disturbance_bound:g} (a push held at the"
+                f" bound stops it that far from the goal; {run.sim.goal_tolerance:g} m could"
+                " not be met)"
+            )
+        return line
 
     def run_figures(self, spec: MapSpec, results: Mapping[str, Any]) -> dict[str, Any]:
         from navstack.robots.unicycle import figures  # plotting only at the edge

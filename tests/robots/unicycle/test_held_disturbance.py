@@ -67,3 +67,13 @@ def test_held_push_at_alpha_arrives_instead_of_parking_short() -> None:
     assert float(res.clearance.min()) - spec.robot_radius > 0.0
     goal = (res.state[-1, 0] - spec.goal[0], res.state[-1, 1] - spec.goal[1])
     assert 0.1 < math.hypot(*goal) <= goal_tolerance(run)  # inside the widened tolerance only
+
+
+def test_the_run_header_says_when_the_tolerance_is_widened() -> None:
+    from navstack.robots.registry import get_robot
+
+    kind = get_robot("unicycle")
+    spec = load_map(MAPS / "obstacle_field.yaml")
+    assert "goal tolerance" not in kind.header(spec, RunSpec())
+    text = kind.header(spec, RunSpec(law="saturation", disturbance_bound=0.3))
+    assert "goal tolerance 0.21 m: 1.25 x the saturation law's ultimate radius" in text
