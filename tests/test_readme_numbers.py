@@ -159,6 +159,8 @@ FWORST = "worst min clearance − r (m)"
 TICK = "compute per tick (µs)"
 BT_ROW = ({"spec": "bug_trap_1000"},)
 STRESS = "bug_trap_stress/report.md"
+HA_BT = "held_alpha_bug_trap/report.md"
+HA_F = "held_alpha_field/report.md"
 STRESS_IN = ({"spec": "bug_trap_stress", "assumptions": "within"},)
 STRESS_OUT = ({"spec": "bug_trap_stress", "assumptions": "⚠ OUTSIDE:"},)
 QUAD_CELLS = (
@@ -207,7 +209,40 @@ CHECKS = (
         "trials",
         one(none_of),
     ),
-    Check(README, "α = 0.3, {} of 18 entered", STRESS, STRESS_OUT, "violations", one(same)),
+    Check(README, "δ̄ = 0.03, {} of 18 entered", STRESS, STRESS_OUT, "violations", one(same)),
+    # held at the controller's alpha with the guard told alpha
+    Check(
+        README,
+        "0 violations in {} trials held at ±0.3",
+        HA_BT,
+        ({"fault": "disturbance_hold"},),
+        "trials",
+        one(same),
+    ),
+    Check(
+        README,
+        "and 32 drawn per tick, worst {})",
+        HA_BT,
+        ({"fault": "disturbance_hold"},),
+        FWORST,
+        one(lambda c: f"{number(c):+.4f} m"),
+    ),
+    Check(
+        README,
+        "0 violations in {} trials on\nthe obstacle field",
+        HA_F,
+        ({"combination": "obstacle_field / saturation / none"},),
+        "trials",
+        one(same),
+    ),
+    Check(
+        README,
+        "The sensor-noise law realises its δ_2 as a sideways slip of 0.3 m/s,\nwhich a forward-speed guard cannot counter abeam: {} of 150",
+        HA_F,
+        ({"combination": "obstacle_field / sensor_noise / none"},),
+        "violations",
+        one(same),
+    ),
     Check(
         README,
         "(worst {}) and none reached",
@@ -390,9 +425,9 @@ CHECKS = (
     ),
     Check(README, "0 of 50, upper bound {},", HELD_U, fault("disturbance_hold"), RATE, one(upper)),
     Check(
-        README, "own α: {} of 75 trials", HELD_U, fault("disturbance=10,"), "violations", one(same)
+        README, "the guard is told δ̄: {} of 75 trials", HELD_U, fault("disturbance=10,"), "violations", one(same)
     ),
-    Check(README, "own α: 1 of {} trials (", HELD_U, fault("disturbance=10,"), "trials", one(same)),
+    Check(README, "the guard is told δ̄: 1 of {} trials (", HELD_U, fault("disturbance=10,"), "trials", one(same)),
     Check(README, "of 75 trials ({},", HELD_U, fault("disturbance=10,"), RATE, one(same)),
     Check(
         README, "[0.2, 7.2], {}) on the obstacle", HELD_U, fault("disturbance=10,"), FWORST, one(mm)

@@ -6,7 +6,8 @@
 # crosses every avoidance region), 0.8 m (more than 2r) clear of the walls and of each other.
 # The disturbance is at its bound on every trial, drawn three ways: afresh each tick within
 # the thesis's 0.03 m/s, rad/s (delta-bar), held at +-0.03 for the whole run, and held at the
-# controller's own alpha = 0.3 (10 x delta-bar: outside the stated claim, reported apart).
+# controller's own alpha = 0.3 (10 x delta-bar with the guard told delta-bar: outside the
+# stated claim, reported apart; held_alpha_bug_trap.yaml tells the guard 0.3).
 # Path following along the plan, without replanning: with it the robot plans round each
 # circle as soon as it is sensed (3 m ahead) and keeps r + 0.25 m from it, so the switch is
 # never tested (a 2-trial try met 1 circle and switched 0 times). Small on purpose (40
