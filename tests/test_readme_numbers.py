@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pytest
 
+from navstack.experiments.report import _pct
 from navstack.experiments.stats import wilson_interval
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -91,8 +92,9 @@ def percent(text: str) -> str:
 
 
 def none_of(trials: str) -> str:
-    """The Wilson 95 % upper bound of 0 violations in ``trials``, ``14.9 %``."""
-    return f"{100 * wilson_interval(0, int(trials))[1]:.1f} %"
+    """The Wilson 95 % upper bound of 0 violations in ``trials`` as the reports write it,
+    ``14.9 %``, ``0.99 %``."""
+    return f"{_pct(wilson_interval(0, int(trials))[1])} %"
 
 
 def upper(text: str) -> str:
@@ -187,7 +189,7 @@ CHECKS = (
     # the stress study
     Check(
         README,
-        "all {} trials within the assumptions met all four",
+        "383 of the {} trials within the assumptions met",
         STRESS,
         STRESS_IN,
         "trials",
@@ -195,7 +197,7 @@ CHECKS = (
     ),
     Check(
         README,
-        "met all four and switched {} times at the median",
+        "all four and switched {} times at the median",
         STRESS,
         STRESS_IN,
         "switches, median [IQR]",
@@ -209,7 +211,7 @@ CHECKS = (
         "trials",
         one(none_of),
     ),
-    Check(README, "δ̄ = 0.03, {} of 18 entered", STRESS, STRESS_OUT, "violations", one(same)),
+    Check(README, "δ̄ = 0.03,\n{} of 216 entered", STRESS, STRESS_OUT, "violations", one(same)),
     # held at the controller's alpha with the guard told alpha
     Check(
         README,
@@ -245,16 +247,16 @@ CHECKS = (
     ),
     Check(
         README,
-        "(worst {}) and none reached",
+        "(worst {}) and 1 reached",
         STRESS,
         STRESS_OUT,
         WORST,
         one(lambda c: f"{number(c):+.4f} m".replace("-", "−")),
     ),
-    Check(MC_README, "**0 violations in {} trials**", STRESS, STRESS_IN, "trials", one(same)),
+    Check(MC_README, "**0 violations in\n  {} trials**", STRESS, STRESS_IN, "trials", one(same)),
     Check(
         MC_README,
-        "7 of 18 entered the avoidance region ({},",
+        "105 of 216 entered the avoidance region ({},",
         STRESS,
         ({"fault": "disturbance=10,"},),
         RATE,
@@ -262,7 +264,7 @@ CHECKS = (
     ),
     Check(
         MC_README,
-        "worst min clearance − r {}, all 22",
+        "worst min clearance − r {}, 383 at the",
         STRESS,
         STRESS_IN,
         WORST,
@@ -486,7 +488,7 @@ CHECKS = (
     # the Monte Carlo README
     Check(
         MC_README,
-        "40 ticks 15.8 % [8.5, 27.4] ({},",
+        "40 ticks 10.5 % [4.9, 21.1] ({},",
         HOLD_U,
         fault("dropout=40,"),
         FWORST,

@@ -10,14 +10,15 @@
 # stated claim, reported apart; held_alpha_bug_trap.yaml tells the guard 0.3).
 # Path following along the plan, without replanning: with it the robot plans round each
 # circle as soon as it is sensed (3 m ahead) and keeps r + 0.25 m from it, so the switch is
-# never tested (a 2-trial try met 1 circle and switched 0 times). Small on purpose (40
-# trials, --workers 1); the report counts the obstacles met per trial.
+# never tested (a 2-trial try met 1 circle and switched 0 times). 600 trials (first run 40,
+# before the compiled loop took held disturbances); the report counts the obstacles met per
+# trial. Run: navstack montecarlo experiments/montecarlo/bug_trap_stress.yaml --workers 2
 name: bug_trap_stress
 description: Bug Trap, RRT + saturation law, 4 unplanned circles on each trial's own plan, disturbance at its bound (per tick, held at 0.03, held at the controller's alpha 0.3)
 kind: unicycle_mission
 master_seed: 17
-trials: 40
-batch_size: 5
+trials: 600
+batch_size: 10
 scenarios: [maps/bug_trap.yaml]
 laws: [saturation]
 planners: [rrt]
