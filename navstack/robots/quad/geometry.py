@@ -20,17 +20,25 @@ it with dense brute-force sampling.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from navstack.robots.quad import search_kernel
 from navstack.world.shapes import Box, Obstacle, Sphere
 
 Array = NDArray[np.float64]
 
 _EPS = 1e-12
+
+
+def _rowdot(a: Array, b: Array) -> Array:
+    """Row-wise dot products of (n, 3) arrays (or of rows with one (3,) vector), summed
+    ``(a0 b0 + a1 b1) + a2 b2`` in that order (BLAS and einsum sum in an order of their own)."""
+    if b.ndim == 1:
+        return np.asarray(a[:, 0] * b[0] + a[:, 1] * b[1] + a[:, 2] * b[2], dtype=np.float64)
+    return np.asarray(a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2], dtype=np.float64)
 
 
 def max_accel_norm(directions: Array, u_max: Array) -> Array:
@@ -97,45 +105,43 @@ def braking_margin(
     d : ndarray, shape (n,)
         Distances ``||p - p_k||``, m.
     """
-    w = points - p
-    d = np.sqrt(np.einsum("ij,ij->i", w, w))
-    inv_d = 1.0 / np.maximum(d, _EPS)
-    # 1 / ||U_k,max|| = max_i |e_i| / u_i (Fig 5.1), e = w / d
-    inv_u = np.abs(w / u_max).max(axis=1) * inv_d
-    speed = math.sqrt(float(v @ v))
-    toward = (w @ v) * inv_d  # ||v|| cos θ_k
-    denom = 1.0 - alpha * inv_u  # (||U|| - α) / ||U||
-    if alpha > 0.0:
-        ok = denom > _EPS
-        scale = np.where(ok, inv_u / np.where(ok, denom, 1.0), np.inf)
-    else:
-        scale = inv_u
-    brake = speed * toward * scale * 0.5
-    brake = np.where(toward > 0.0, brake, speed * toward * inv_u * 0.5)
-    return np.asarray(d - brake, dtype=np.float64), np.asarray(d, dtype=np.float64)
+    return search_kernel.margins(
+        np.asarray(p, dtype=np.float64),
+        np.asarray(v, dtype=np.float64),
+        np.ascontiguousarray(points, dtype=np.float64),
+        np.asarray(u_max, dtype=np.float64),
+        float(alpha),
+    )
 
 
 class Region:
-    """The avoidance region of one obstacle (the obstacle grown by ``r``): its surface."""
+    """The avoidance region of one obstacle (the obstacle grown by ``r``): its surface.
+
+    A region is its parameter array ``params`` (the layout of
+    :mod:`~navstack.robots.quad.search_kernel`) and its precomputed coarse samples
+    ``samples`` (boxes; an empty (0, 3) array for spheres); every method calls the kernels.
+    """
 
     obstacle_id: str
+    params: Array
+    samples: Array
 
     def project(self, x: Array) -> Array:
         """Closest surface points to points ``x`` (shape (n, 3)) outside the obstacle."""
-        raise NotImplementedError
+        return search_kernel.project_rows(self.params, np.ascontiguousarray(x, dtype=np.float64))
 
     def normal(self, q: Array) -> Array:
         """Outward unit normals at surface points ``q`` (shape (n, 3))."""
-        raise NotImplementedError
+        return search_kernel.normal_rows(self.params, np.ascontiguousarray(q, dtype=np.float64))
 
     def coarse(self, p: Array) -> tuple[Array, float]:
         """Surface samples covering everything the robot at ``p`` can see, and their spacing."""
-        raise NotImplementedError
+        return search_kernel.coarse(self.params, self.samples, np.asarray(p, dtype=np.float64))
 
     def signed_distance(self, p: Array) -> tuple[float, Array]:
         """Signed distance from ``p`` to the region surface (m, negative inside) and the
         nearest surface point, shape (3,)."""
-        raise NotImplementedError
+        return search_kernel.signed_distance(self.params, np.asarray(p, dtype=np.float64))
 
     def interior_point(self) -> Array | None:
         """A point inside the obstacle (its centre), shape (3,), m; None if not known.
@@ -147,6 +153,9 @@ class Region:
         return None
 
 
+_NO_SAMPLES = np.zeros((0, 3))
+
+
 class SphereRegion(Region):
     """Sphere obstacle of radius R grown by r: a sphere of radius ``R + r``.
 
@@ -154,58 +163,15 @@ class SphereRegion(Region):
     of equal polar step, so the density is relative to what the robot sees, whatever ρ.
     """
 
-    _RINGS = 8
-    _AZIMUTHS = 16
-
     def __init__(self, sphere: Sphere, r: float) -> None:
         self.obstacle_id = sphere.id
         self.center = np.asarray(sphere.center, dtype=float)
         self.rho = float(sphere.radius + r)
-        gam = np.linspace(0.0, 2.0 * math.pi, self._AZIMUTHS, endpoint=False)
-        rings = np.arange(1, self._RINGS + 1) / self._RINGS
-        # the pole, then RINGS rings of AZIMUTHS points (polar angle as a fraction of the cap)
-        self._fractions = np.concatenate([[0.0], np.repeat(rings, self._AZIMUTHS)])
-        self._cg = np.concatenate([[1.0], np.tile(np.cos(gam), self._RINGS)])
-        self._sg = np.concatenate([[0.0], np.tile(np.sin(gam), self._RINGS)])
-
-    def project(self, x: Array) -> Array:
-        w = x - self.center
-        n = np.sqrt(np.einsum("ij,ij->i", w, w))
-        return np.asarray(
-            self.center + w * (self.rho / np.maximum(n, _EPS))[:, None], dtype=np.float64
-        )
-
-    def normal(self, q: Array) -> Array:
-        return np.asarray((q - self.center) / self.rho, dtype=np.float64)
+        self.params = search_kernel.sphere_params(self.center, self.rho)
+        self.samples = _NO_SAMPLES
 
     def interior_point(self) -> Array | None:
         return self.center
-
-    def signed_distance(self, p: Array) -> tuple[float, Array]:
-        w = p - self.center
-        n = float(np.linalg.norm(w))
-        u = w / n if n > _EPS else np.array([0.0, 0.0, 1.0])
-        return n - self.rho, np.asarray(self.center + self.rho * u, dtype=np.float64)
-
-    def coarse(self, p: Array) -> tuple[Array, float]:
-        w = p - self.center
-        dist = math.sqrt(float(w @ w))
-        axis = w / dist if dist > _EPS else np.array([0.0, 0.0, 1.0])
-        cap = math.acos(min(1.0, self.rho / dist)) if dist > self.rho else math.pi / 2
-        cap = min(math.pi, cap * 1.05 + 0.02)  # a little beyond the silhouette
-        x, y, z = float(axis[0]), float(axis[1]), float(axis[2])
-        # a = axis x e_x (or axis x e_y near the x axis), b = axis x a
-        a = np.array([0.0, z, -y]) if abs(x) < 0.9 else np.array([-z, 0.0, x])
-        a /= math.sqrt(float(a @ a))
-        b = np.array([y * a[2] - z * a[1], z * a[0] - x * a[2], x * a[1] - y * a[0]])
-        basis = np.stack([a, b, axis])  # rows: local x, y, z (z = axis)
-        phi = self._fractions * cap
-        sp = np.sin(phi)
-        local = np.stack([sp * self._cg, sp * self._sg, np.cos(phi)], axis=1)
-        return (
-            np.asarray(self.center + self.rho * (local @ basis), dtype=np.float64),
-            self.rho * cap / self._RINGS,
-        )
 
 
 class BoxRegion(Region):
@@ -239,47 +205,10 @@ class BoxRegion(Region):
                 face[:, j] = gj.ravel()
                 face[:, k] = gk.ravel()
                 pts.append(face)
-        local = self._project_local(np.vstack(pts))
-        self._samples = np.asarray(local @ self.rot.T + self.center, dtype=np.float64)
-        self._spacing = float(2.0 * np.max(ext) / (n - 1))
-
-    def _project_local(self, x: Array) -> Array:
-        near = np.clip(x, -self.half, self.half)
-        w = x - near
-        n = np.sqrt(np.einsum("ij,ij->i", w, w))
-        out = np.asarray(near + w * (self.r / np.maximum(n, _EPS))[:, None], dtype=np.float64)
-        inside = n < _EPS
-        if np.any(inside):  # not expected for points near the surface; push out on the x face
-            out[inside] = near[inside] + np.array([self.r, 0.0, 0.0])
-        return out
-
-    def project(self, x: Array) -> Array:
-        local = (x - self.center) @ self.rot
-        return np.asarray(self._project_local(local) @ self.rot.T + self.center, dtype=np.float64)
-
-    def normal(self, q: Array) -> Array:
-        local = (q - self.center) @ self.rot
-        w = local - np.clip(local, -self.half, self.half)
-        n = np.sqrt(np.einsum("ij,ij->i", w, w))
-        return np.asarray((w / np.maximum(n, _EPS)[:, None]) @ self.rot.T, dtype=np.float64)
-
-    def signed_distance(self, p: Array) -> tuple[float, Array]:
-        local = self.rot.T @ (p - self.center)
-        outside = np.maximum(np.abs(local) - self.half, 0.0)
-        if np.any(outside > 0):
-            near = np.clip(local, -self.half, self.half)
-            w = local - near
-            n = float(np.linalg.norm(w))
-            q = near + w * (self.r / n)
-            return n - self.r, np.asarray(self.rot @ q + self.center, dtype=np.float64)
-        gaps = self.half - np.abs(local)
-        k = int(np.argmin(gaps))
-        q = local.copy()
-        q[k] = math.copysign(self.half[k] + self.r, local[k] if local[k] != 0 else 1.0)
-        return -float(gaps[k]) - self.r, np.asarray(self.rot @ q + self.center, dtype=np.float64)
-
-    def coarse(self, p: Array) -> tuple[Array, float]:
-        return self._samples, self._spacing
+        spacing = float(2.0 * np.max(ext) / (n - 1))
+        self.params = search_kernel.box_params(self.center, self.rot, self.half, self.r, spacing)
+        local = search_kernel.box_frame_rows(self.params, np.vstack(pts))
+        self.samples = np.asarray(local @ self.rot.T + self.center, dtype=np.float64)
 
     def interior_point(self) -> Array | None:
         return self.center
@@ -319,28 +248,6 @@ class ClosestPoint:
     spacing: float = 0.0
 
 
-_GRID = 7
-_TICKS = np.linspace(-1.0, 1.0, _GRID)
-_OFFSETS = np.array([(a, b) for a in _TICKS for b in _TICKS])
-"""Pattern of the local search: a 7 x 7 grid spanning ±step in the tangent plane."""
-
-
-def _cross(a: Array, b: Array) -> Array:
-    """Row-wise cross product of (n, 3) arrays (np.cross is slow on small arrays)."""
-    out = np.empty_like(a)
-    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
-    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
-    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    return out
-
-
-def _tangents(n: Array) -> tuple[Array, Array]:
-    ref = np.where(np.abs(n[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
-    t1 = _cross(n, ref)
-    t1 /= np.sqrt(np.einsum("ij,ij->i", t1, t1))[:, None]
-    return t1, _cross(n, t1)
-
-
 def coarse_error_bound(spacing: float, speed: float, distance: float, decel: float) -> float:
     """How far a coarse search's minimum may lie above the true one, m (measured, with a
     factor 4 to spare, over random spheres, boxes and states: see the tests).
@@ -351,42 +258,6 @@ def coarse_error_bound(spacing: float, speed: float, distance: float, decel: flo
     ``||v||² / d``.
     """
     return 0.5 * spacing * (1.0 + speed * speed / (max(decel, 1e-9) * max(distance, 1e-3))) + 0.01
-
-
-def _pattern_search(
-    region: Region,
-    p: Array,
-    v: Array,
-    u_max: Array,
-    alpha: float,
-    q: Array,
-    best: Array,
-    h: float,
-    tol: float,
-) -> tuple[Array, Array]:
-    """Refine surface points ``q`` (shape (m, 3), margins ``best``) from step ``h`` to ``tol``."""
-    m = len(q)
-    rows = np.arange(m)
-    step = h
-    turn = 0.0
-    while step > tol:
-        t1, t2 = _tangents(region.normal(q))
-        # turn the pattern every iteration: a fixed grid can stall on the ridges where the
-        # limiting axis of U_k,max changes (g is only piecewise smooth there)
-        c, s = math.cos(turn), math.sin(turn)
-        t1, t2 = c * t1 + s * t2, c * t2 - s * t1
-        turn += 0.7
-        off = (_OFFSETS[:, 0, None] * step) * t1[:, None, :] + (_OFFSETS[:, 1, None] * step) * t2[
-            :, None, :
-        ]
-        cand = region.project((q[:, None, :] + off).reshape(-1, 3)).reshape(m, -1, 3)
-        gc, _ = braking_margin(p, v, cand.reshape(-1, 3), u_max, alpha)
-        gc = gc.reshape(m, -1)
-        idx = np.argmin(gc, axis=1)
-        q = cand[rows, idx]
-        best = gc[rows, idx]
-        step /= _GRID // 2
-    return q, best
 
 
 def refine_from(
@@ -400,12 +271,19 @@ def refine_from(
     tol: float = 1e-2,
 ) -> ClosestPoint:
     """Local pattern search for the margin from ``start`` (projected onto the surface): the
-    basin of a previous p_n, so that two near-equal minima do not alternate tick to tick."""
-    q0 = region.project(np.asarray(start, dtype=float)[None, :])
-    g0, _ = braking_margin(p, v, q0, u_max, alpha)
-    q, best = _pattern_search(region, p, v, u_max, alpha, q0, g0, step, tol)
-    dk = math.sqrt(float(np.sum((q[0] - p) ** 2)))
-    return ClosestPoint(q[0], float(best[0]), dk, region.obstacle_id, step)
+    basin of a previous p_n, so that two near-equal minima do not alternate tick to tick
+    (:func:`~navstack.robots.quad.search_kernel.refine_from`)."""
+    q, g, dk = search_kernel.refine_from(
+        region.params,
+        np.asarray(p, dtype=np.float64),
+        np.asarray(v, dtype=np.float64),
+        np.asarray(u_max, dtype=np.float64),
+        float(alpha),
+        np.asarray(start, dtype=np.float64),
+        float(step),
+        float(tol),
+    )
+    return ClosestPoint(q, g, dk, region.obstacle_id, step)
 
 
 def closest_point(
@@ -424,7 +302,7 @@ def closest_point(
     Coarse samples first; then the ``starts`` best samples (at least 1.5 sample spacings
     apart) are refined by a pattern search: a 7 x 7 grid spanning ±step in the tangent plane,
     projected onto the surface; move to its best point and shrink the step to a third, until
-    the step is below ``tol``.
+    the step is below ``tol`` (:func:`~navstack.robots.quad.search_kernel.closest_point`).
 
     Parameters
     ----------
@@ -449,22 +327,17 @@ def closest_point(
         If the robot is inside the region (or on it) p_n is the nearest surface point and the
         margin is the (negative) signed distance.
     """
-    sd, near = region.signed_distance(p)
-    if sd <= 0.0:
-        return ClosestPoint(near, sd, sd, region.obstacle_id)
-    pts, h = region.coarse(p)
-    g, d = braking_margin(p, v, pts, u_max, alpha)
-    if not refine:
-        k = int(np.argmin(g))
-        return ClosestPoint(pts[k], float(g[k]), float(d[k]), region.obstacle_id, h)
-    order = np.argsort(g)
-    chosen = [int(order[0])]
-    for k in order[1 : 4 * starts]:
-        if len(chosen) == starts:
-            break
-        if all(float(np.sum((pts[k] - pts[c]) ** 2)) > (1.5 * h) ** 2 for c in chosen):
-            chosen.append(int(k))
-    q, best = _pattern_search(region, p, v, u_max, alpha, pts[chosen], g[chosen], h, tol)
-    k = int(np.argmin(best))
-    dk = math.sqrt(float(np.sum((q[k] - p) ** 2)))
-    return ClosestPoint(q[k], float(best[k]), dk, region.obstacle_id, h)
+    if starts < 1:
+        raise ValueError(f"closest_point needs starts >= 1, got {starts}")
+    q, g, dk, h = search_kernel.closest_point(
+        region.params,
+        region.samples,
+        np.asarray(p, dtype=np.float64),
+        np.asarray(v, dtype=np.float64),
+        np.asarray(u_max, dtype=np.float64),
+        float(alpha),
+        bool(refine),
+        int(starts),
+        float(tol),
+    )
+    return ClosestPoint(q, g, dk, region.obstacle_id, h)

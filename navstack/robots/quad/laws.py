@@ -96,11 +96,11 @@ from dataclasses import dataclass
 from typing import Literal, Protocol
 
 import numpy as np
-import quadprog
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.robots.quad.geometry import braking_margin, max_accel_along
+from navstack.kernels.qp import solve_qp
+from navstack.robots.quad.geometry import _rowdot, braking_margin, max_accel_along
 
 Array = NDArray[np.float64]
 
@@ -516,22 +516,22 @@ def shared_avoidance_command(
         c, grad = margin_rate(position, velocity, points, u_max, alpha_max)
     if not (np.all(np.isfinite(c)) and np.all(np.isfinite(grad))):
         return u_n, "thesis"  # a difference step crossed into such a direction: (5.9)
-    worst_delta = np.abs(grad) @ np.asarray(alpha, dtype=float)  # max over |δ_i| <= α_i
+    worst_delta = _rowdot(np.abs(grad), np.asarray(alpha, dtype=float))  # max over |δ_i| <= α_i
     floor = -rate * margins
     if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
         floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
     need = floor - c + worst_delta  # rows: grad_k · u >= need_k
     if bounds is not None and len(bounds.c):
-        b_delta = np.abs(bounds.grad) @ np.asarray(alpha, dtype=float)
+        b_delta = _rowdot(np.abs(bounds.grad), np.asarray(alpha, dtype=float))
         need = np.concatenate([need, -rate * bounds.margins - bounds.c + b_delta])
         grad = np.vstack([grad, bounds.grad])
     if wish is None:
         target = u_n
-        if np.all(grad @ u_n >= need - 1e-12):
+        if np.all(_rowdot(grad, u_n) >= need - 1e-12):
             return u_n, "thesis"
     else:
         target = np.asarray(wish, dtype=np.float64)
-        if np.all(np.abs(target) <= u_max) and np.all(grad @ target >= need - 1e-12):
+        if np.all(np.abs(target) <= u_max) and np.all(_rowdot(grad, target) >= need - 1e-12):
             return target, "slide"
     eye = np.eye(3)
     box_c = np.vstack([eye, -eye])
@@ -539,13 +539,13 @@ def shared_avoidance_command(
     scale = 1.0 / np.asarray(u_max, dtype=float) ** 2  # distance to the target in units of u_max
     how = "closest"
     try:
-        sol = quadprog.solve_qp(
+        sol = solve_qp(
             np.diag(scale),
             scale * target,
             np.vstack([grad, box_c]).T,
             np.concatenate([need, box_b]),
             0,
-        )[0]
+        )
     except ValueError:  # no command meets them all: maximise the smallest slack
         how = "maxmin"
         eps = 1e-4
@@ -553,9 +553,7 @@ def shared_avoidance_command(
         aq = np.concatenate([eps * scale * u_n, [1.0]])
         rows = np.hstack([grad, -np.ones((len(need), 1))])
         box = np.hstack([box_c, np.zeros((6, 1))])
-        sol = quadprog.solve_qp(gq, aq, np.vstack([rows, box]).T, np.concatenate([need, box_b]), 0)[
-            0
-        ][:3]
+        sol = solve_qp(gq, aq, np.vstack([rows, box]).T, np.concatenate([need, box_b]), 0)[:3]
     u = np.clip(np.asarray(sol, dtype=np.float64), -u_max, u_max)
     return u, how
 

@@ -18,31 +18,21 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from navstack.robots.quad.geometry import Region, make_region
+from navstack.robots.quad.search_kernel import shifted_params
 from navstack.world.fcl_world import World
 
 
 class ShiftedRegion(Region):
     """The avoidance region of a moving obstacle: its map-position region translated by
-    ``offset`` (m, shape (3,)), where the obstacle stands at the time of sensing."""
+    ``offset`` (m, shape (3,)), where the obstacle stands at the time of sensing (the
+    kernels' shifted parameters, :func:`~navstack.robots.quad.search_kernel.shifted_params`)."""
 
     def __init__(self, base: Region, offset: np.ndarray) -> None:
         self.base = base
         self.offset = offset
         self.obstacle_id = base.obstacle_id
-
-    def project(self, x: np.ndarray) -> np.ndarray:
-        return np.asarray(self.base.project(x - self.offset) + self.offset, dtype=np.float64)
-
-    def normal(self, q: np.ndarray) -> np.ndarray:
-        return self.base.normal(q - self.offset)
-
-    def coarse(self, p: np.ndarray) -> tuple[np.ndarray, float]:
-        pts, h = self.base.coarse(p - self.offset)
-        return np.asarray(pts + self.offset, dtype=np.float64), h
-
-    def signed_distance(self, p: np.ndarray) -> tuple[float, np.ndarray]:
-        d, q = self.base.signed_distance(p - self.offset)
-        return d, np.asarray(q + self.offset, dtype=np.float64)
+        self.params = shifted_params(base.params, np.asarray(offset, dtype=np.float64))
+        self.samples = base.samples
 
 
 _ZERO3 = np.zeros(3)
