@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from navstack.robots.quad import search_kernel
+from navstack.robots.quad import laws_kernel, search_kernel
 from navstack.world.shapes import Box, Obstacle, Sphere
 
 Array = NDArray[np.float64]
@@ -33,12 +33,9 @@ Array = NDArray[np.float64]
 _EPS = 1e-12
 
 
-def _rowdot(a: Array, b: Array) -> Array:
-    """Row-wise dot products of (n, 3) arrays (or of rows with one (3,) vector), summed
-    ``(a0 b0 + a1 b1) + a2 b2`` in that order (BLAS and einsum sum in an order of their own)."""
-    if b.ndim == 1:
-        return np.asarray(a[:, 0] * b[0] + a[:, 1] * b[1] + a[:, 2] * b[2], dtype=np.float64)
-    return np.asarray(a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2], dtype=np.float64)
+def _f(x: object) -> Array:
+    """``x`` as a float64 array (what the kernels take)."""
+    return np.asarray(x, dtype=np.float64)
 
 
 def max_accel_norm(directions: Array, u_max: Array) -> Array:
@@ -57,7 +54,9 @@ def max_accel_norm(directions: Array, u_max: Array) -> Array:
         Length of the longest acceleration along each direction, m/s² (Fig 5.1):
         ``1 / max_i(|e_i| / u_i,max)``.
     """
-    return np.asarray(1.0 / np.max(np.abs(directions) / u_max, axis=-1), dtype=np.float64)
+    d = np.asarray(directions, dtype=np.float64)
+    out = search_kernel.accel_norms(np.ascontiguousarray(d.reshape(-1, 3)), _f(u_max))
+    return np.asarray(out.reshape(d.shape[:-1]), dtype=np.float64)
 
 
 def max_accel_along(direction: Array, u_max: Array) -> Array:
@@ -75,11 +74,7 @@ def max_accel_along(direction: Array, u_max: Array) -> Array:
     ndarray, shape (3,)
         The vector on the box surface along ``direction``, m/s².
     """
-    n = float(np.linalg.norm(direction))
-    if n < _EPS:
-        raise ValueError("U_k,max needs a non-zero direction")
-    e = direction / n
-    return np.asarray(e * max_accel_norm(e, u_max), dtype=np.float64)
+    return np.asarray(laws_kernel.accel_along(_f(direction), _f(u_max)), dtype=np.float64)
 
 
 def braking_margin(
@@ -257,7 +252,11 @@ def coarse_error_bound(spacing: float, speed: float, distance: float, decel: flo
     ``decel = min_i u_i,max - α_max``: the margin's slope on the surface grows like
     ``||v||² / d``.
     """
-    return 0.5 * spacing * (1.0 + speed * speed / (max(decel, 1e-9) * max(distance, 1e-3))) + 0.01
+    return float(
+        search_kernel.coarse_error_bound(
+            float(spacing), float(speed), float(distance), float(decel)
+        )
+    )
 
 
 def refine_from(

@@ -99,10 +99,21 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.kernels.qp import solve_qp
-from navstack.robots.quad.geometry import _rowdot, braking_margin, max_accel_along
+from navstack.robots.quad import laws_kernel as lk
+from navstack.robots.quad.laws_kernel import SLIDE_BRAKE as SLIDE_BRAKE
+from navstack.robots.quad.laws_kernel import SLIDE_KEEP as SLIDE_KEEP
+from navstack.robots.quad.laws_kernel import SLIDE_OFFSET as SLIDE_OFFSET
+from navstack.robots.quad.laws_kernel import SLIDE_PICK as SLIDE_PICK
 
 Array = NDArray[np.float64]
+
+
+def _f(x: object) -> Array:
+    """``x`` as a float64 array (what the kernels take)."""
+    return np.asarray(x, dtype=np.float64)
+
+
+_ZERO3 = np.zeros(3)
 
 
 @dataclass(frozen=True, slots=True)
@@ -213,11 +224,10 @@ def tracking_command(
     ndarray, shape (3,)
         Commanded acceleration, m/s², within ``±u_max``.
     """
-    eps = ref.position - position
-    deps = ref.velocity - velocity
-    return np.asarray(
-        np.clip(eps + ref.acceleration + (1.0 + alpha) * deps, -u_max, u_max), dtype=np.float64
-    )
+    return lk.tracking(
+        _f(position), _f(velocity), _f(ref.position), _f(ref.velocity), _f(ref.acceleration),
+        _f(alpha), _f(u_max),
+    )  # fmt: skip
 
 
 def avoidance_command(position: Array, p_n: Array, normal: Array, u_max: Array) -> Array:
@@ -235,11 +245,7 @@ def avoidance_command(position: Array, p_n: Array, normal: Array, u_max: Array) 
     u_max : ndarray, shape (3,)
         Limits, m/s².
     """
-    away = position - p_n
-    n = float(np.linalg.norm(away))
-    if n < 1e-9 or float(away @ normal) <= 0.0:
-        away = normal
-    return max_accel_along(away, u_max)
+    return lk.avoidance(_f(position), _f(p_n), _f(normal), _f(u_max))
 
 
 AvoidanceKind = Literal["shared", "thesis"]
@@ -305,10 +311,6 @@ class QuadAvoidanceConfig:
             raise ConfigError(f"slide_memory must be >= 0, got {self.slide_memory}")
 
 
-_TAU = 1e-4
-"""Step of the central differences in :func:`margin_rate` (s along the motion, m/s in v)."""
-
-
 def margin_rate(
     position: Array, velocity: Array, points: Array, u_max: Array, alpha_max: float
 ) -> tuple[Array, Array]:
@@ -338,18 +340,10 @@ def margin_rate(
     G : ndarray, shape (m, 3)
         ``∇_v g_k``, s (the change of ``ġ_k``, m/s, per m/s² of acceleration).
     """
-    p, v = position, velocity
-    gp, _ = braking_margin(p + _TAU * v, v, points, u_max, alpha_max)
-    gm, _ = braking_margin(p - _TAU * v, v, points, u_max, alpha_max)
-    c = (gp - gm) / (2.0 * _TAU)
-    grad = np.empty((len(points), 3))
-    for i in range(3):
-        dv = np.zeros(3)
-        dv[i] = _TAU
-        hp, _ = braking_margin(p, v + dv, points, u_max, alpha_max)
-        hm, _ = braking_margin(p, v - dv, points, u_max, alpha_max)
-        grad[:, i] = (hp - hm) / (2.0 * _TAU)
-    return np.asarray(c, dtype=np.float64), grad
+    return lk.margin_rate(
+        _f(position), _f(velocity), np.ascontiguousarray(points, dtype=np.float64), _f(u_max),
+        float(alpha_max),
+    )  # fmt: skip
 
 
 @dataclass(frozen=True, slots=True)
@@ -409,26 +403,10 @@ def bound_rows(
     rate : float
         κ, 1/s.
     """
-    cs: list[float] = []
-    grads: list[Array] = []
-    hs: list[float] = []
-    for i in range(3):
-        decel = max(float(u_max[i] - alpha[i]), 1e-9)
-        vi = float(velocity[i])
-        reach = abs(vi) * (1.0 + float(u_max[i] + alpha[i]) / decel) / rate + 0.05
-        for side, d in ((1.0, float(high[i] - position[i])), (-1.0, float(position[i] - low[i]))):
-            w = side * vi
-            h = d - w * abs(w) / (2.0 * decel)
-            if h > reach:
-                continue
-            g = np.zeros(3)
-            g[i] = -abs(w) / decel * side
-            cs.append(-w)
-            grads.append(g)
-            hs.append(h)
-    if not cs:
-        return BoundRows(np.zeros(0), np.zeros((0, 3)), np.zeros(0))
-    return BoundRows(np.array(cs), np.stack(grads), np.array(hs))
+    c, grad, h, _ = lk.bound_rows(
+        _f(position), _f(velocity), _f(low), _f(high), _f(u_max), _f(alpha), float(rate)
+    )
+    return BoundRows(c, grad, h)
 
 
 def bounds_filter(u: Array, rows: BoundRows, u_max: Array, alpha: Array, rate: float) -> Array:
@@ -439,20 +417,13 @@ def bounds_filter(u: Array, rows: BoundRows, u_max: Array, alpha: Array, rate: f
     ``w > 0`` allows ``s u_i <= (D_i / w) (κ h - w) - α_i``. With faces on both sides
     binding at once (a box narrower than two braking distances) the lower limit wins.
     """
-    lo = -np.asarray(u_max, dtype=float)
-    hi = np.asarray(u_max, dtype=float).copy()
-    for c, g, h in zip(rows.c, rows.grad, rows.margins, strict=True):
-        i = int(np.argmax(np.abs(g)))
-        k = float(g[i])  # -(|w| / D_i) s
-        if k == 0.0:
-            continue  # at rest along the axis: no command changes the rate
-        limit = (-rate * float(h) - float(c) + abs(k) * float(alpha[i])) / k
-        if k < 0.0:  # s = +1 (a high face): u_i <= limit
-            hi[i] = min(hi[i], limit)
-        else:
-            lo[i] = max(lo[i], limit)
-    hi = np.maximum(hi, lo)
-    return np.asarray(np.clip(u, lo, hi), dtype=np.float64)
+    return lk.bounds_clip(
+        _f(u), _f(rows.c), np.ascontiguousarray(rows.grad, dtype=np.float64), _f(rows.margins),
+        _f(u_max), _f(alpha), float(rate),
+    )  # fmt: skip
+
+
+_NO_ROWS = BoundRows(np.zeros(0), np.zeros((0, 3)), np.zeros(0))
 
 
 def shared_avoidance_command(
@@ -509,66 +480,14 @@ def shared_avoidance_command(
         closest command to ``wish`` (or ``u_n``) that meets them; or, none meeting them all,
         the max-min of their slacks (closest to ``u_n`` among those: no slide).
     """
-    margins = np.asarray(margins, dtype=float)
-    if not np.all(np.isfinite(margins)):  # ||U_k,max|| <= α somewhere: no finite margin (5.2)
-        return u_n, "thesis"
-    with np.errstate(invalid="ignore"):
-        c, grad = margin_rate(position, velocity, points, u_max, alpha_max)
-    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(grad))):
-        return u_n, "thesis"  # a difference step crossed into such a direction: (5.9)
-    worst_delta = _rowdot(np.abs(grad), np.asarray(alpha, dtype=float))  # max over |δ_i| <= α_i
-    floor = -rate * margins
-    if not hold_pn or margins[0] < 0.0:  # p_n: no worse than (5.9) itself
-        floor[0] = min(floor[0], float(c[0] + grad[0] @ u_n - worst_delta[0]))
-    need = floor - c + worst_delta  # rows: grad_k · u >= need_k
-    if bounds is not None and len(bounds.c):
-        b_delta = _rowdot(np.abs(bounds.grad), np.asarray(alpha, dtype=float))
-        need = np.concatenate([need, -rate * bounds.margins - bounds.c + b_delta])
-        grad = np.vstack([grad, bounds.grad])
-    if wish is None:
-        target = u_n
-        if np.all(_rowdot(grad, u_n) >= need - 1e-12):
-            return u_n, "thesis"
-    else:
-        target = np.asarray(wish, dtype=np.float64)
-        if np.all(np.abs(target) <= u_max) and np.all(_rowdot(grad, target) >= need - 1e-12):
-            return target, "slide"
-    eye = np.eye(3)
-    box_c = np.vstack([eye, -eye])
-    box_b = np.concatenate([-u_max, -u_max])
-    scale = 1.0 / np.asarray(u_max, dtype=float) ** 2  # distance to the target in units of u_max
-    how = "closest"
-    try:
-        sol = solve_qp(
-            np.diag(scale),
-            scale * target,
-            np.vstack([grad, box_c]).T,
-            np.concatenate([need, box_b]),
-            0,
-        )
-    except ValueError:  # no command meets them all: maximise the smallest slack
-        how = "maxmin"
-        eps = 1e-4
-        gq = np.diag(np.concatenate([eps * scale, [eps]]))
-        aq = np.concatenate([eps * scale * u_n, [1.0]])
-        rows = np.hstack([grad, -np.ones((len(need), 1))])
-        box = np.hstack([box_c, np.zeros((6, 1))])
-        sol = solve_qp(gq, aq, np.vstack([rows, box]).T, np.concatenate([need, box_b]), 0)[:3]
-    u = np.clip(np.asarray(sol, dtype=np.float64), -u_max, u_max)
-    return u, how
-
-
-SLIDE_PICK = 0.05
-"""Smallest ``||P ĝ||`` (the sine of the angle between the goal direction and the normal) at
-which the goal's projection picks the slide's side; below it the approach counts as head-on."""
-
-SLIDE_KEEP = 0.5
-"""Smallest length of the previous slide direction projected onto the current tangent plane
-for it to be kept (the plane turned by less than 60°)."""
-
-SLIDE_OFFSET = 0.05
-"""Smallest offset of the robot from the obstacle's centre, across the normal (m), that picks
-the side of a head-on slide; the disturbance moves a robot flying straight by millimetres."""
+    b = bounds if bounds is not None else _NO_ROWS
+    u, how = lk.shared_avoidance(
+        _f(position), _f(velocity), _f(u_n), np.ascontiguousarray(points, dtype=np.float64),
+        _f(margins), _f(u_max), _f(alpha), float(alpha_max), float(rate), bool(hold_pn),
+        wish is not None, _f(wish) if wish is not None else _ZERO3, _f(b.c),
+        np.ascontiguousarray(b.grad, dtype=np.float64), _f(b.margins),
+    )  # fmt: skip
+    return u, lk.HOW_NAMES[how]
 
 
 def slide_direction(
@@ -615,34 +534,11 @@ def slide_direction(
     ndarray, shape (3,)
         Unit vector normal to ``normal``.
     """
-    n = normal / float(np.linalg.norm(normal))
-
-    def tangent(x: Array) -> Array:
-        return np.asarray(x - float(x @ n) * n, dtype=np.float64)
-
-    if previous is not None:
-        t = tangent(previous)
-        if float(np.linalg.norm(t)) >= SLIDE_KEEP:
-            return t / float(np.linalg.norm(t))
-    to_goal = goal - position
-    g = float(np.linalg.norm(to_goal))
-    ghat = to_goal / g if g > 1e-9 else np.zeros(3)
-    choices = [(tangent(ghat), SLIDE_PICK)]
-    if interior is not None:
-        choices.append((tangent(position - interior), SLIDE_OFFSET))
-    left = np.array([-ghat[1], ghat[0], 0.0])  # e_z × ĝ
-    choices += [(tangent(left), 1e-3), (tangent(np.array([1.0, 0.0, 0.0])), 0.1)]
-    for t, least in choices:
-        length = float(np.linalg.norm(t))
-        if length >= least:
-            return t / length
-    t = tangent(np.array([0.0, 1.0, 0.0]))  # n along e_x: e_y is in the plane
-    return t / float(np.linalg.norm(t))
-
-
-SLIDE_BRAKE = 0.1
-"""Approach speed toward p_n (m/s) at and above which the slide's wish brakes with all of
-U_n,max; below it the wish's share of U_n,max falls linearly to none at rest."""
+    return lk.slide_direction(
+        _f(normal), _f(position), _f(goal), previous is not None,
+        _f(previous) if previous is not None else _ZERO3, interior is not None,
+        _f(interior) if interior is not None else _ZERO3,
+    )  # fmt: skip
 
 
 def slide_wish(
@@ -688,19 +584,15 @@ def slide_wish(
     gain : float
         1/s.
     """
-    w = p_n - position
-    d = float(np.linalg.norm(w))
-    toward = float(velocity @ w) / d if d > 1e-9 else -float(velocity @ normal)
-    beta = min(max(toward / SLIDE_BRAKE, 0.0), 1.0)
-    v_n = float(velocity @ normal)
-    v_t = velocity - v_n * normal
-    retreat = max(v_n, 0.0) * normal
-    return np.asarray(beta * u_n + gain * (speed * direction - v_t - retreat), dtype=np.float64)
+    return lk.slide_wish(
+        _f(u_n), _f(direction), _f(normal), _f(position), _f(p_n), _f(velocity), float(speed),
+        float(gain),
+    )  # fmt: skip
 
 
 def lyapunov(error: Array) -> float:
     """V(ε) = ½ ||ε||² of (5.7) for ε = (ε_x, ε_y, ε_z, ε̇_x, ε̇_y, ε̇_z), shape (6,)."""
-    return 0.5 * float(error @ error)
+    return float(lk.lyapunov6(_f(error)))
 
 
 def lyapunov_rate(error: Array, u: Array, ref_acceleration: Array, delta: Array) -> float:

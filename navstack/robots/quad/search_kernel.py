@@ -333,6 +333,14 @@ def coarse(prm: Array, samples: Array, p: Array) -> tuple[Array, float]:
 
 
 @kernel
+def coarse_error_bound(spacing: float, speed: float, distance: float, decel: float) -> float:
+    """How far a coarse search's minimum may lie above the true one, m:
+    ``0.5 h (1 + ||v||² / (decel · d)) + 1 cm`` (:func:`navstack.robots.quad.geometry.
+    coarse_error_bound`)."""
+    return 0.5 * spacing * (1.0 + speed * speed / (max(decel, 1e-9) * max(distance, 1e-3))) + 0.01
+
+
+@kernel
 def _first_min(x: Array) -> int:
     """``np.argmin``: the first smallest entry (the first NaN if any)."""
     k = 0
@@ -525,4 +533,16 @@ def normal_rows(prm: Array, q: Array) -> Array:
     out = np.empty_like(q)
     for k in range(q.shape[0]):
         out[k, 0], out[k, 1], out[k, 2] = normal_at(prm, q[k, 0], q[k, 1], q[k, 2])
+    return out
+
+
+@kernel
+def accel_norms(directions: Array, u_max: Array) -> Array:
+    """||U_k,max|| for unit directions (rows of ``directions``, shape (n, 3)): where each ray
+    meets the box ``|u_i| <= u_i,max``, ``1 / max_i(|e_i| / u_i,max)`` (Fig 5.1), m/s²."""
+    n = directions.shape[0]
+    out = np.empty(n)
+    for k in range(n):
+        e = directions[k]
+        out[k] = 1.0 / max(abs(e[0]) / u_max[0], abs(e[1]) / u_max[1], abs(e[2]) / u_max[2])
     return out

@@ -65,42 +65,36 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
-from navstack.robots.quad.geometry import (
-    ClosestPoint,
-    Region,
-    braking_margin,
-    closest_point,
-    coarse_error_bound,
-    max_accel_along,
-    refine_from,
-)
-from navstack.robots.quad.laws import (
-    BoundRows,
-    QuadAvoidanceConfig,
-    Reference,
-    ReferenceSource,
-    avoidance_command,
-    bound_rows,
-    bounds_filter,
-    lyapunov,
-    shared_avoidance_command,
-    slide_direction,
-    slide_wish,
-    tracking_command,
-)
+from navstack.robots.quad import shared_kernel as K
+from navstack.robots.quad.geometry import ClosestPoint, Region
+from navstack.robots.quad.laws import QuadAvoidanceConfig, Reference, ReferenceSource
+from navstack.robots.quad.laws_kernel import cutoff
+from navstack.robots.quad.search_kernel import R_SIZE
 from navstack.robots.quad.sensing import Candidate
-from navstack.robots.quad.translational import (
-    TranslationalConfig,
-    TranslationalModel,
-    TranslationalState,
-)
+from navstack.robots.quad.shared_kernel import ROW_DEPTH, ROW_PRECISION, TIE
+from navstack.robots.quad.translational import TranslationalConfig, TranslationalModel
+
+__all__ = [
+    "ROW_DEPTH",
+    "ROW_PRECISION",
+    "TIE",
+    "QuadControlInfo",
+    "QuadControllerConfig",
+    "QuadMemory",
+    "QuadSharedController",
+    "QuadSwitchConfig",
+    "barrier_row_point",
+    "controller_params",
+    "reference_row",
+    "worst_normal",
+]
 
 Array = NDArray[np.float64]
 SwitchKind = Literal["lookahead", "literal"]
@@ -256,13 +250,64 @@ class QuadControlInfo:
     candidates: int
 
 
-_NAN3 = np.full(3, np.nan)
-TIE = 0.05
-"""Margins closer than this count as equal when keeping the previous p_n's basin, m."""
+def controller_params(config: QuadControllerConfig) -> Array:
+    """The settings array of :func:`~navstack.robots.quad.shared_kernel.shared_step` (its
+    ``P_*`` layout) for a configuration."""
+    m = config.model
+    sw = config.switch
+    av = config.avoidance
+    u_max = np.asarray(m.u_max, dtype=float)
+    alpha = np.asarray(m.alpha, dtype=float)
+    prm = np.zeros(K.P_SIZE)
+    prm[K.P_RADIUS] = config.radius
+    u_min = float(np.min(u_max))
+    # ||U_n,max|| > α_max (section 5.4.1) fails along some direction: d_m is unbounded
+    prm[K.P_DECEL] = 1e-9 if u_min <= m.alpha_max else u_min - m.alpha_max
+    prm[K.P_ALPHA_MAX] = m.alpha_max
+    prm[K.P_VCAP] = math.sqrt(sum(x * x for x in m.v_max)) if m.v_max is not None else math.inf
+    prm[K.P_REACH_GAIN] = float(np.linalg.norm(u_max + alpha))
+    prm[K.P_LITERAL] = 1.0 if sw.kind == "literal" else 0.0
+    prm[K.P_ENTRY] = sw.entry_margin
+    prm[K.P_EXIT] = sw.exit_margin
+    prm[K.P_EXIT_HORIZON] = sw.exit_horizon
+    prm[K.P_EXIT_STEPS] = sw.exit_steps
+    prm[K.P_LATENCY] = sw.latency
+    prm[K.P_SHARED] = 1.0 if av.kind == "shared" else 0.0
+    prm[K.P_HOLD_PN] = 1.0 if av.hold_pn else 0.0
+    prm[K.P_SLIDE] = 1.0 if av.slide else 0.0
+    prm[K.P_RATE] = av.rate
+    if av.slide_speed is not None:
+        prm[K.P_SLIDE_SPEED] = av.slide_speed
+    else:
+        prm[K.P_SLIDE_SPEED] = 0.5 * min(m.v_max) if m.v_max is not None else 1.0
+    prm[K.P_SLIDE_GAIN] = av.slide_gain
+    prm[K.P_SLIDE_MEMORY] = av.slide_memory
+    if config.bounds is not None:
+        prm[K.P_HAS_BOUNDS] = 1.0
+        prm[K.P_LOW : K.P_LOW + 3] = config.bounds[0]
+        prm[K.P_HIGH : K.P_HIGH + 3] = config.bounds[1]
+    prm[K.P_UMAX : K.P_UMAX + 3] = u_max
+    prm[K.P_ALPHA : K.P_ALPHA + 3] = alpha
+    prm[K.P_VMAX : K.P_VMAX + 3] = m.v_max if m.v_max is not None else (math.inf,) * 3
+    return prm
+
+
+def reference_row(ref: Reference) -> Array:
+    """A reference as the kernels take it: position, velocity, acceleration, shape (9,)."""
+    return np.concatenate([ref.position, ref.velocity, ref.acceleration]).astype(np.float64)
+
+
+_NO_PARAMS = np.zeros((0, R_SIZE))
+_NO_POINTS = np.zeros((0, 3))
+_NO_INT = np.zeros(0, dtype=np.int64)
 
 
 class QuadSharedController:
     """Shared controller of chapter 5 on the translational model.
+
+    The tick runs in one kernel (:func:`~navstack.robots.quad.shared_kernel.shared_step`);
+    this class packs the candidates, the reference and the memory into arrays for it and
+    unpacks its outputs.
 
     Parameters
     ----------
@@ -277,34 +322,23 @@ class QuadSharedController:
         self.alpha = np.asarray(m.alpha, dtype=float)
         self.alpha_max = m.alpha_max
         self.model = TranslationalModel(m)
-        self._u_min = float(np.min(self.u_max))
-        if self._u_min <= self.alpha_max:
-            # ||U_n,max|| > α_max (section 5.4.1) fails along some direction: d_m is unbounded
-            self._brake_decel = 1e-9
-        else:
-            self._brake_decel = self._u_min - self.alpha_max
-        self._vcap = math.sqrt(sum(x * x for x in m.v_max)) if m.v_max is not None else math.inf
-        av = config.avoidance
-        if av.slide_speed is not None:
-            self._slide_speed = av.slide_speed
-        else:
-            self._slide_speed = 0.5 * min(m.v_max) if m.v_max is not None else 1.0
+        self.params = controller_params(config)
+        self._ids: dict[str, int] = {}
+        self._names: list[str] = []
+        sw = config.switch
+        self._exit_tau = sw.exit_horizon / sw.exit_steps
 
     def initial_memory(self) -> QuadMemory:
         """Memory at the start of a run (tracking)."""
         return QuadMemory(0)
 
-    def _relevant_ball(self, q: Array, w: Array, threshold: float) -> tuple[Array, float]:
-        """Ball holding every point with margin <= ``threshold`` for the state ``(q, w)``.
-
-        ``d_k - ||w||² cos θ_k / (2 (||U_k|| - α)) <= c`` implies, with ``D = min_i u_i,max -
-        α_max``, ``x = p_k - q`` and ``κ = ||w|| / (2 D)``: ``||x||² <= c ||x|| + κ (w · x)⁺``,
-        hence ``||x - κ w / 2|| <= κ ||w|| / 2 + c``: a ball ahead of the robot of radius
-        ``||w||² / (4 D) + c``, centred ``||w|| w / (4 D)`` ahead of it.
-        """
-        speed = math.sqrt(float(w @ w))
-        k = speed / (2.0 * self._brake_decel)
-        return q + 0.5 * k * w, 0.5 * k * speed + threshold
+    def _key(self, obstacle_id: str) -> int:
+        """The integer key of an obstacle id (interned for the kernels)."""
+        k = self._ids.get(obstacle_id)
+        if k is None:
+            k = self._ids[obstacle_id] = len(self._names)
+            self._names.append(obstacle_id)
+        return k
 
     def sensing_ball(
         self,
@@ -323,132 +357,57 @@ class QuadSharedController:
         is then at most ``||v|| + s``, and an obstacle closes in by ``s`` per second of
         prediction, so both balls grow accordingly (0: the static balls, unchanged).
 
-        Tracking (look-ahead switch): the ball of :meth:`_relevant_ball` for the one-tick
-        prediction the entry test checks, grown by r. Avoidance (and the literal switch): a
-        ball round the robot covering the braking distance at the highest speed reachable
-        within the exit look-ahead plus the distance flown in it.
+        Tracking (look-ahead switch): the ball holding every point with margin <= c for the
+        one-tick prediction the entry test checks, grown by r. ``d_k - ||w||² cos θ_k / (2
+        (||U_k|| - α)) <= c`` implies, with ``D = min_i u_i,max - α_max``, ``x = p_k - q`` and
+        ``κ = ||w|| / (2 D)``: ``||x||² <= c ||x|| + κ (w · x)⁺``, hence ``||x - κ w / 2|| <=
+        κ ||w|| / 2 + c``: a ball ahead of the robot of radius ``||w||² / (4 D) + c``, centred
+        ``||w|| w / (4 D)`` ahead of it. Avoidance (and the literal switch): a ball round the
+        robot covering the braking distance at the highest speed reachable within the exit
+        look-ahead plus the distance flown in it.
         """
-        sw = self.config.switch
-        r = self.config.radius
-        s = obstacle_speed
-        if sw.kind == "lookahead" and memory.zeta == 0:
-            _, p1, v1 = self._entry_state(position, velocity, t, reference, dt)
-            if s > 0.0:  # the relative ball lies within ||w||²/(2 D) + c of p1, ||w|| <= |v1|+s
-                w = float(np.linalg.norm(v1)) + s
-                rad = w * w / (2.0 * self._brake_decel) + sw.entry_margin
-                return p1, rad + s * (dt + sw.latency) + r + 0.05
-            centre, rad = self._relevant_ball(p1, v1, sw.entry_margin)
-            return centre, rad + r + 0.05
-        speed = float(np.linalg.norm(velocity))
-        horizon = sw.exit_horizon if sw.kind == "lookahead" else dt
-        reach = speed + float(np.linalg.norm(self.u_max + self.alpha)) * horizon
-        vmax = max(speed, min(reach, self._vcap)) + s
-        rng = r + sw.exit_margin + vmax * vmax / (2.0 * self._brake_decel) + vmax * horizon
-        return np.asarray(position, dtype=float), rng + 0.05
-
-    def _entry_state(
-        self, p: Array, v: Array, t: float, reference: ReferenceSource, dt: float
-    ) -> tuple[Array, Array, Array]:
-        """(U_s, predicted position, predicted velocity) that the entry test checks."""
-        u_s = self._bounded(tracking_command(p, v, reference(t), self.alpha, self.u_max), p, v)
-        u_c = self.velocity_cutoff(u_s, v, dt)
-        p1, v1 = self._predict(p, v, u_c, dt + self.config.switch.latency)
-        return u_s, p1, v1
+        needs_ref = self.config.switch.kind == "lookahead" and memory.zeta == 0
+        ref = reference_row(reference(t)) if needs_ref else _NO_REF
+        centre, rng = K.sensing_ball(
+            self.params,
+            np.asarray(position, dtype=np.float64),
+            np.asarray(velocity, dtype=np.float64),
+            ref,
+            float(dt),
+            int(memory.zeta),
+            float(obstacle_speed),
+        )
+        return centre, float(rng)
 
     def velocity_cutoff(self, u: Array, v: Array, dt: float) -> Array:
         """The velocity cut-off of section 6.1 applied to a command: on each axis ``u_i`` is
         limited so that ``v_i + u_i dt`` stays within ``±v_i,max`` (and pulls an axis that is
         beyond it back, within ``±u_i,max``). A no-op without a cut-off; for the translational
-        plant it matches the model's own cut-off, for the rigid body it is the only one."""
-        vm = self.config.model.v_max
-        if vm is None:
+        plant it matches the model's own cut-off, for the rigid body it is the only one
+        (:func:`~navstack.robots.quad.laws_kernel.cutoff`)."""
+        if self.config.model.v_max is None:
             return u
-        out = np.empty(3)
-        for i in range(3):
-            vi, cap, ui, um = float(v[i]), vm[i], float(u[i]), float(self.u_max[i])
-            hi = (cap - vi) / dt  # negative when beyond the cut-off: pulls back
-            lo = (-cap - vi) / dt
-            if vi <= cap:
-                hi = max(hi, 0.0)
-            if vi >= -cap:
-                lo = min(lo, 0.0)
-            out[i] = min(max(min(max(ui, lo), hi), -um), um)
-        return out
+        p = self.params
+        return cutoff(
+            np.asarray(u, dtype=np.float64),
+            np.asarray(v, dtype=np.float64),
+            float(dt),
+            p[K.P_VMAX : K.P_VMAX + 3],
+            p[K.P_UMAX : K.P_UMAX + 3],
+        )
 
-    # -- margins ------------------------------------------------------------------------------
-
-    def _margin(
-        self,
-        p: Array,
-        v: Array,
-        cands: Sequence[Candidate],
-        threshold: float,
-        mode: SearchMode = "band",
-        tau: float = 0.0,
-    ) -> ClosestPoint | None:
-        """Worst point over the candidates for the α_max margin (None: all clearly safe).
-
-        ``(p, v)`` is the state ``tau`` s after the candidates were sensed. A moving candidate
-        (velocity ``v_o``) is searched in its own frame: (5.2) with ``p - p_o`` and ``v - v_o``
-        (the relative motion of a constant-velocity obstacle obeys the same double
-        integrator), i.e. the robot at ``p - tau v_o`` and ``v - v_o`` against the region where
-        it was sensed; the point returned is moved back by ``tau v_o``. Static candidates:
-        unchanged.
-
-        Obstacles that cannot have a margin below ``threshold`` (or below the best found so
-        far) are skipped (:meth:`_relevant_ball`). Each remaining one gets a coarse search
-        (an upper bound of its minimum, with the error bound
-        :func:`~navstack.robots.quad.geometry.coarse_error_bound`); then ``mode``:
-        ``"coarse"``: no refinement; ``"full"``: refine every candidate whose coarse value less
-        its bound could still be the smallest (1 cm final step: the brake direction);
-        ``"band"``: refine only where the coarse value lies within its bound above the
-        threshold, the only case in which refining can change the decision.
-        """
-        if not cands:
-            return None
-        speed = math.sqrt(float(v @ v))
-        centre, rad = self._relevant_ball(p, v, 0.0)
-        r = self.config.radius
-        # every candidate was sensed from the same origin: one offset bounds them all
-        shift = float(np.linalg.norm(centre - cands[0].origin))
-        moved = float(np.linalg.norm(p - cands[0].origin))
-        coarse: list[tuple[ClosestPoint, Candidate, float, Array, Array]] = []
-        best = math.inf
-        for c in cands:  # nearest first (FCL order)
-            q, w, c_shift, c_moved, c_speed, c_rad = p, v, shift, moved, speed, rad
-            if c.moving:  # (5.2) in the obstacle's frame: p - p_o, v - v_o
-                q, w = p - tau * c.velocity, v - c.velocity
-                c_speed = math.sqrt(float(w @ w))
-                c_centre, c_rad = self._relevant_ball(q, w, 0.0)
-                c_shift = float(np.linalg.norm(c_centre - c.origin))
-                c_moved = float(np.linalg.norm(q - c.origin))
-            # a lower bound of the distance from the ball's centre to the obstacle surface
-            # against the ball that holds every point with margin <= min(threshold, best)
-            if c.clearance - c_shift > c_rad + min(threshold, best) + r:
-                continue
-            cp = closest_point(c.region, q, w, self.u_max, self.alpha_max, refine=False)
-            bound = coarse_error_bound(
-                cp.spacing, c_speed, max(c.clearance - c_moved - r, 0.0), self._brake_decel
-            )
-            coarse.append((cp, c, bound, q, w))
-            best = min(best, cp.margin)
-        if not coarse:
-            return None
-        out: ClosestPoint | None = None
-        for cp, c, bound, q, w in coarse:
-            if mode == "full" and cp.margin - bound <= best:  # 1 cm steps: the brake direction
-                cp = closest_point(c.region, q, w, self.u_max, self.alpha_max, tol=1e-2, starts=1)
-            elif mode == "band" and threshold < cp.margin <= threshold + bound:
-                cp = closest_point(c.region, q, w, self.u_max, self.alpha_max)
-            if c.moving and tau != 0.0:  # the point where the obstacle stands at that state
-                cp = replace(cp, point=cp.point + tau * c.velocity)
-            if out is None or cp.margin < out.margin:
-                out = cp
-        return out
-
-    def _predict(self, p: Array, v: Array, u: Array, dt: float) -> tuple[Array, Array]:
-        s = self.model.step(TranslationalState(p, v), u, dt)
-        return s.position, s.velocity
+    def _memory_array(self, memory: QuadMemory) -> Array:
+        mem = K.initial_memory()
+        mem[K.M_ZETA] = memory.zeta
+        if memory.p_n is not None:
+            mem[K.M_HAS_PN] = 1.0
+            mem[K.M_PN : K.M_PN + 3] = memory.p_n
+            mem[K.M_ID] = self._key(memory.obstacle_id)
+        if memory.slide is not None:
+            mem[K.M_HAS_SLIDE] = 1.0
+            mem[K.M_SLIDE : K.M_SLIDE + 3] = memory.slide
+        mem[K.M_SLIDE_TIME] = memory.slide_time
+        return mem
 
     # -- the tick -----------------------------------------------------------------------------
 
@@ -489,282 +448,81 @@ class QuadSharedController:
             Diagnostics.
         """
         sw = self.config.switch
-        p, v = position, velocity
         ref = reference(t)
-        u_s = self._bounded(tracking_command(p, v, ref, self.alpha, self.u_max), p, v)
-        if sw.kind == "literal":
-            worst = self._margin(p, v, candidates, 0.0)
-            margin = worst.margin if worst is not None else math.inf
-            zeta = 1 if margin <= 0.0 else 0
-        elif memory.zeta == 0:
-            _, p1, v1 = self._entry_state(p, v, t, reference, dt)
-            worst = self._margin(p1, v1, candidates, sw.entry_margin, tau=dt + sw.latency)
-            margin = worst.margin if worst is not None else math.inf
-            zeta = 1 if margin <= sw.entry_margin else 0
-        else:
-            margin, zeta, worst = self._exit_test(p, v, t, reference, candidates, dt, u_s, memory)
-        near: list[ClosestPoint] = []
-        slide: Array | None = None
-        if zeta == 1:  # the avoidance law needs p_n at the current state
-            worst = self._sticky(p, v, candidates, memory) if memory.zeta == 1 else None
-            if worst is None:
-                worst = self._margin(p, v, candidates, math.inf, "full")
-            if worst is not None and self.config.avoidance.kind == "shared":
-                worst, near = self._near(p, v, candidates, worst)
-        if worst is not None:
-            p_n = worst.point
-            w = p_n - p
-            e = w / max(float(np.linalg.norm(w)), 1e-12)
-            u_norm = float(np.linalg.norm(max_accel_along(e, self.u_max)))
-            v_o = _velocity_of(candidates, worst.obstacle_id)
-            v_rel = v - v_o  # (5.2) with v - v_o
-            toward = float(v_rel @ e)
-            d_n = worst.distance
-            denom = max(u_norm - self.alpha_max, 1e-9)
-            d_m = float(np.linalg.norm(v_rel)) * toward / (2.0 * denom)
-            oid = worst.obstacle_id
-        else:
-            p_n, e, d_n, d_m, oid, v_o = _NAN3, _NAN3, math.nan, math.nan, "", _ZERO3
-        if zeta == 1 and worst is not None:
-            normal = worst_normal(candidates, worst)
-            u = avoidance_command(p, p_n, normal, self.u_max)
-            # p_n's own margin held too (quad_laws: the box makes ||U_n,max|| turn with p - p_n);
-            # not for a moving p_n, whose margin rate would need v - v_o (outside the proof)
-            hold = (
-                self.config.avoidance.kind == "shared"
-                and self.config.avoidance.hold_pn
-                and not np.any(v_o)
+        if sw.kind == "lookahead" and memory.zeta == 1:  # the exit test's look-ahead
+            tau = self._exit_tau
+            refs = np.stack(
+                [reference_row(ref)]
+                + [reference_row(reference(t + dt + j * tau)) for j in range(sw.exit_steps)]
             )
-            if near or hold:  # obstacles near their thresholds (quad_laws)
-                wish = None
-                # the slide (beyond the thesis): U_n,max plus a tangential wish as the QP's
-                # objective, the same barrier rows as its constraints; static obstacles and a
-                # static goal only, and not once p_n's margin is negative ((5.2) has failed)
-                if (
-                    self.config.avoidance.slide
-                    and not reference.moving
-                    and min(c.margin for c in (worst, *near)) >= 0.0
-                    and not np.any(v_o)
-                    and not _any_moving(candidates, [c.obstacle_id for c in near])
-                ):
-                    slide = slide_direction(
-                        normal,
-                        p,
-                        ref.position,
-                        previous=self._previous_slide(memory, t),
-                        interior=_region_of(candidates, oid).interior_point(),
-                    )
-                    wish = slide_wish(
-                        u,
-                        slide,
-                        normal,
-                        p,
-                        p_n,
-                        v,
-                        self._slide_speed,
-                        self.config.avoidance.slide_gain,
-                    )
-                u, _ = shared_avoidance_command(
-                    p,
-                    v,
-                    u,
-                    np.stack([self._row_point(candidates, c, p, v) for c in (worst, *near)])
-                    if self.config.avoidance.slide
-                    else np.stack([p_n, *(c.point for c in near)]),
-                    np.array([worst.margin, *(c.margin for c in near)]),
-                    self.u_max,
-                    self.alpha,
-                    self.alpha_max,
-                    self.config.avoidance.rate,
-                    hold_pn=hold,
-                    wish=wish,
-                    bounds=self._bound_rows(p, v),
-                )
-            # reference of the unsafe mode: p_n moving with the tangential velocity (section 5.2)
-            error = np.concatenate([p_n - p, -(v @ e) * e])
         else:
-            zeta = 0
-            u = u_s
-            error = np.concatenate([ref.position - p, ref.velocity - v])
-        u = self.velocity_cutoff(u, v, dt)
+            refs = reference_row(ref)[None, :]
+        k = len(candidates)
+        if k:
+            params = np.stack([c.region.params for c in candidates])
+            counts = np.array([len(c.region.samples) for c in candidates], dtype=np.int64)
+            starts = np.zeros(k, dtype=np.int64)
+            np.cumsum(counts[:-1], out=starts[1:])
+            samples = (
+                np.concatenate([c.region.samples for c in candidates])
+                if counts.sum()
+                else _NO_POINTS
+            )
+            clear = np.array([c.clearance for c in candidates], dtype=np.float64)
+            origin = np.asarray(candidates[0].origin, dtype=np.float64)
+            vel = np.stack([c.velocity for c in candidates]).astype(np.float64)
+            moving = np.array([c.moving for c in candidates], dtype=np.bool_)
+            ids = np.array([self._key(c.region.obstacle_id) for c in candidates], dtype=np.int64)
+        else:
+            params, samples, starts, counts = _NO_PARAMS, _NO_POINTS, _NO_INT, _NO_INT
+            clear, origin, vel = np.zeros(0), np.zeros(3), _NO_POINTS
+            moving, ids = np.zeros(0, dtype=np.bool_), _NO_INT
+        out, new = K.shared_step(
+            self.params,
+            np.asarray(position, dtype=np.float64),
+            np.asarray(velocity, dtype=np.float64),
+            float(t),
+            float(dt),
+            refs,
+            bool(reference.moving),
+            params,
+            samples,
+            starts,
+            counts,
+            clear,
+            origin,
+            vel,
+            moving,
+            ids,
+            self._memory_array(memory),
+        )
+        zeta = int(out[K.O_ZETA])
+        cand = int(out[K.O_CAND])
+        oid = candidates[cand].region.obstacle_id if cand >= 0 else ""
+        p_n = out[K.O_PN : K.O_PN + 3].copy()
         info = QuadControlInfo(
             zeta=zeta,
-            margin=margin,
+            margin=float(out[K.O_MARGIN]),
             p_n=p_n,
-            d_n=d_n,
-            d_m=d_m,
+            d_n=float(out[K.O_DN]),
+            d_m=float(out[K.O_DM]),
             obstacle_id=oid,
-            u_tracking=u_s,
-            error=error,
-            lyapunov=lyapunov(error),
+            u_tracking=out[K.O_US : K.O_US + 3].copy(),
+            error=out[K.O_ERROR : K.O_ERROR + 6].copy(),
+            lyapunov=float(out[K.O_V]),
             reference=ref,
-            candidates=len(candidates),
+            candidates=k,
         )
+        u = out[K.O_U : K.O_U + 3].copy()
         if zeta == 1:
-            if slide is None:
+            if new[K.M_HAS_SLIDE] == 0.0:
                 return u, QuadMemory(1, p_n.copy(), oid), info
+            slide = new[K.M_SLIDE : K.M_SLIDE + 3].copy()
             return u, QuadMemory(1, p_n.copy(), oid, slide, t), info
         return u, QuadMemory(0, slide=memory.slide, slide_time=memory.slide_time), info
 
-    def _bounded(self, u: Array, p: Array, v: Array) -> Array:
-        """The tracking command held to the bounds' rows (with the slide; unchanged
-        without, or where no face can bind): :func:`~navstack.robots.quad.laws.
-        bounds_filter`."""
-        rows = self._bound_rows(p, v)
-        if rows is None or not len(rows.c):
-            return u
-        return bounds_filter(u, rows, self.u_max, self.alpha, self.config.avoidance.rate)
 
-    def _bound_rows(self, p: Array, v: Array) -> BoundRows | None:
-        """The rows of the map's bounds that can bind (with the slide and the shared
-        avoidance command; None otherwise: ``kind="thesis"`` is (5.9) alone, as before)."""
-        b = self.config.bounds
-        av = self.config.avoidance
-        if b is None or not av.slide or av.kind != "shared":
-            return None
-        lo, hi = np.asarray(b[0], dtype=float), np.asarray(b[1], dtype=float)
-        return bound_rows(p, v, lo, hi, self.u_max, self.alpha, self.config.avoidance.rate)
-
-    def _row_point(self, cands: Sequence[Candidate], cp: ClosestPoint, p: Array, v: Array) -> Array:
-        """The point a barrier row of :func:`shared_avoidance_command` is linearised at
-        (:func:`barrier_row_point`); a moving obstacle's point unchanged."""
-        for c in cands:
-            if c.region.obstacle_id == cp.obstacle_id:
-                if c.moving:
-                    return cp.point
-                return barrier_row_point(c.region, p, v, cp, self.u_max, self.alpha_max)
-        return cp.point
-
-    def _previous_slide(self, memory: QuadMemory, t: float) -> Array | None:
-        """The slide direction to keep (None: choose afresh): the last one, within this
-        avoidance episode or ``slide_memory`` s after the last one ended."""
-        if memory.slide is None:
-            return None
-        if memory.zeta == 1 or t - memory.slide_time <= self.config.avoidance.slide_memory:
-            return memory.slide
-        return None
-
-    def _sticky(
-        self,
-        p: Array,
-        v: Array,
-        cands: Sequence[Candidate],
-        memory: QuadMemory,
-    ) -> ClosestPoint | None:
-        """The previous p_n's basin (refined from it) if its margin is within :data:`TIE` of
-        the best coarse sample over all candidates; None: search afresh."""
-        if memory.p_n is None:
-            return None
-        for c in cands:
-            if c.region.obstacle_id != memory.obstacle_id:
-                continue
-            if c.region.signed_distance(p)[0] <= 0.0:
-                return None  # inside the region: the exact nearest point is the one
-            w = v - c.velocity if c.moving else v  # (5.2) relative to a moving obstacle
-            prev = refine_from(c.region, p, w, self.u_max, self.alpha_max, memory.p_n, step=0.05)
-            coarse = self._margin(p, v, cands, math.inf, "coarse")
-            if coarse is None or prev.margin <= coarse.margin + TIE:
-                return prev
-            return None
-        return None
-
-    def _near(
-        self, p: Array, v: Array, cands: Sequence[Candidate], worst: ClosestPoint
-    ) -> tuple[ClosestPoint, list[ClosestPoint]]:
-        """(p_n, the worst points of the other obstacles whose condition can bind).
-
-        Another obstacle's barrier condition ``ġ_k >= -κ g_k`` can bind only when ``g_k <
-        R / κ``, where ``R = ||v|| (1 + ||u_max + α|| / D)`` (``D = min_i u_i,max - α_max``)
-        bounds ``|ġ_k| <= ||v|| + ||∇_v g_k|| ||u - δ||`` with ``||∇_v g_k|| <= ||v|| / D``.
-        The obstacles kept are those whose margin (by its coarse lower bound, then refined to
-        1 cm) is below p_n's margin plus ``band = 2 R / κ + 5 cm``: the factor 2 covers the
-        direction dependence of ``||U_k,max||``, and the band covers ``R / κ`` whenever p_n's
-        margin is above ``-(R / κ + 5 cm)``. If one of them is below p_n's margin by more than
-        :data:`TIE`, it becomes p_n (the previous basin was kept on a coarse comparison).
-        """
-        speed = math.sqrt(float(v @ v))
-        gain = float(np.linalg.norm(self.u_max + self.alpha)) / self._brake_decel
-        band = 2.0 * speed * (1.0 + gain) / self.config.avoidance.rate + 0.05
-        limit = worst.margin + band
-        centre, rad = self._relevant_ball(p, v, 0.0)
-        r = self.config.radius
-        shift = float(np.linalg.norm(centre - cands[0].origin)) if cands else 0.0
-        moved = float(np.linalg.norm(p - cands[0].origin)) if cands else 0.0
-        out: list[ClosestPoint] = []
-        for c in cands:
-            if c.region.obstacle_id == worst.obstacle_id:
-                continue
-            if c.clearance - shift > rad + limit + r:
-                continue
-            cp = closest_point(c.region, p, v, self.u_max, self.alpha_max, refine=False)
-            bound = coarse_error_bound(
-                cp.spacing, speed, max(c.clearance - moved - r, 0.0), self._brake_decel
-            )
-            if cp.margin - bound > limit:
-                continue
-            if cp.spacing > 0.0:  # outside the region: refine (inside, it is exact)
-                cp = closest_point(c.region, p, v, self.u_max, self.alpha_max, tol=1e-2, starts=1)
-            if cp.margin <= limit:
-                out.append(cp)
-        if out:
-            low = min(out, key=lambda c: c.margin)
-            if low.margin < worst.margin - TIE:
-                out = [c for c in out if c is not low]
-                out.append(worst)
-                worst = low
-        return worst, out
-
-    def _exit_test(
-        self,
-        p: Array,
-        v: Array,
-        t: float,
-        reference: ReferenceSource,
-        cands: Sequence[Candidate],
-        dt: float,
-        u_s: Array,
-        memory: QuadMemory,
-    ) -> tuple[float, int, ClosestPoint | None]:
-        """(margin one tick ahead under tracking, ζ, worst point there): ζ = 0 only if the
-        look-ahead under the tracking law stays above ``exit_margin``.
-
-        Any surface point's margin bounds the minimum from above, so the last p_n is tried
-        first at each look-ahead state: if it is already unsafe there, no search is needed.
-        """
-        sw = self.config.switch
-        p1, v1 = self._predict(p, v, u_s, dt)
-        first = self._margin(p1, v1, cands, sw.exit_margin, tau=dt)
-        margin = first.margin if first is not None else math.inf
-        if margin <= sw.exit_margin:
-            return margin, 1, first
-        tau = sw.exit_horizon / sw.exit_steps
-        q, w = p1, v1
-        states = []
-        for j in range(sw.exit_steps):
-            u = tracking_command(q, w, reference(t + dt + j * tau), self.alpha, self.u_max)
-            q, w = self._predict(q, w, u, tau)
-            states.append((q, w, dt + (j + 1) * tau))
-        last = memory.p_n[None, :] if memory.p_n is not None else None
-        if any(c.moving and c.region.obstacle_id == memory.obstacle_id for c in cands):
-            last = None  # the last p_n moved with its obstacle: no shortcut
-        for q, w, ahead in reversed(states):  # the farthest state fails first, usually
-            if last is not None:
-                g, _ = braking_margin(q, w, last, self.u_max, self.alpha_max)
-                if float(g[0]) <= sw.exit_margin:
-                    return margin, 1, first
-            cp = self._margin(q, w, cands, sw.exit_margin, "coarse", tau=ahead)
-            if cp is not None and cp.margin <= sw.exit_margin:
-                return margin, 1, first
-        return margin, 0, first
-
-
-ROW_PRECISION = 0.1
-"""Tolerance of a barrier row's point relative to the robot's distance from that surface:
-the point is refined to ``min(1 cm, ROW_PRECISION d)``."""
-
-ROW_DEPTH = 1.0
-"""Distance of the virtual point behind the surface that linearises a row from inside its
-region, m (:func:`barrier_row_point`)."""
+_NO_REF = np.zeros(9)
 
 
 def barrier_row_point(
@@ -807,26 +565,15 @@ def barrier_row_point(
     alpha_max : float
         ``||α||``, m/s².
     """
-    sd, near = region.signed_distance(p)
-    if sd <= 0.0:
-        n = np.asarray(region.normal(near[None, :])[0], dtype=np.float64)
-        return np.asarray(p - ROW_DEPTH * n, dtype=np.float64)
-    tol = ROW_PRECISION * sd
-    if tol >= 1e-2:
-        return cp.point
-    fine = refine_from(region, p, v, u_max, alpha_max, cp.point, step=2e-2, tol=max(tol, 1e-8))
-    return fine.point if fine.margin <= cp.margin else cp.point
-
-
-def _velocity_of(cands: Sequence[Candidate], obstacle_id: str) -> Array:
-    """Velocity of a candidate obstacle, m/s, shape (3,) (zeros if static or not found)."""
-    for c in cands:
-        if c.moving and c.region.obstacle_id == obstacle_id:
-            return c.velocity
-    return _ZERO3
-
-
-_ZERO3 = np.zeros(3)
+    return K.barrier_row_point(
+        region.params,
+        np.asarray(p, dtype=np.float64),
+        np.asarray(v, dtype=np.float64),
+        np.asarray(cp.point, dtype=np.float64),
+        float(cp.margin),
+        np.asarray(u_max, dtype=np.float64),
+        float(alpha_max),
+    )
 
 
 def _region_of(cands: Sequence[Candidate], obstacle_id: str) -> Region:
@@ -835,11 +582,6 @@ def _region_of(cands: Sequence[Candidate], obstacle_id: str) -> Region:
         if c.region.obstacle_id == obstacle_id:
             return c.region
     raise ValueError(f"p_n on unknown obstacle {obstacle_id!r}")
-
-
-def _any_moving(cands: Sequence[Candidate], obstacle_ids: Sequence[str]) -> bool:
-    """Whether any of the named candidate obstacles moves."""
-    return any(c.moving and c.region.obstacle_id in obstacle_ids for c in cands)
 
 
 def worst_normal(cands: Sequence[Candidate], worst: ClosestPoint) -> Array:

@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.robots.quad.laws_kernel import integrate
 
 Array = NDArray[np.float64]
 Vec3 = tuple[float, float, float]
@@ -66,15 +67,7 @@ class TranslationalState:
     velocity: Array
 
 
-def _axis(p: float, v: float, a: float, dt: float, vmax: float) -> tuple[float, float]:
-    """Exact step of one axis with the velocity held within ±vmax."""
-    v = min(max(v, -vmax), vmax)
-    v1 = v + a * dt
-    if -vmax <= v1 <= vmax or a == 0.0:
-        return p + v * dt + 0.5 * a * dt * dt, v1
-    cap = math.copysign(vmax, a)
-    ts = (cap - v) / a  # time at which the cut-off is reached (0 <= ts < dt)
-    return p + v * ts + 0.5 * a * ts * ts + cap * (dt - ts), cap
+_NO_DELTA = np.zeros(3)
 
 
 class TranslationalModel:
@@ -89,7 +82,8 @@ class TranslationalModel:
     def __init__(self, config: TranslationalConfig) -> None:
         self.config = config
         self.u_max = np.asarray(config.u_max, dtype=float)
-        self._vmax = config.v_max if config.v_max is not None else (math.inf,) * 3
+        vmax = config.v_max if config.v_max is not None else (math.inf,) * 3
+        self._vmax = np.asarray(vmax, dtype=np.float64)
 
     def initial(self, position: Array) -> TranslationalState:
         """At rest at ``position`` (shape (3,), m)."""
@@ -116,17 +110,15 @@ class TranslationalModel:
         TranslationalState
             The state after ``dt``.
         """
-        a = np.clip(u, -self.u_max, self.u_max)
-        if delta is not None:
-            a = a - delta
-        p = state.position
-        v = state.velocity
-        out_p = np.empty(3)
-        out_v = np.empty(3)
-        for i in range(3):
-            out_p[i], out_v[i] = _axis(
-                float(p[i]), float(v[i]), float(a[i]), dt, float(self._vmax[i])
-            )
+        out_p, out_v = integrate(
+            np.asarray(state.position, dtype=np.float64),
+            np.asarray(state.velocity, dtype=np.float64),
+            np.asarray(u, dtype=np.float64),
+            _NO_DELTA if delta is None else np.asarray(delta, dtype=np.float64),
+            float(dt),
+            self.u_max,
+            self._vmax,
+        )
         return TranslationalState(out_p, out_v)
 
 

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
 from navstack.robots.quad.laws import Reference, lyapunov
+from navstack.robots.quad.laws_kernel import cutoff
 from navstack.robots.quad.sensing import Candidate
 from navstack.robots.quad.shared import QuadControlInfo
 from navstack.robots.quad.translational import TranslationalConfig
@@ -93,17 +94,13 @@ def velocity_cutoff(u: Array, v: Array, dt: float, model: TranslationalConfig) -
     vm = model.v_max
     if vm is None:
         return u
-    out = np.empty(3)
-    for i in range(3):
-        vi, cap, ui, um = float(v[i]), vm[i], float(u[i]), float(model.u_max[i])
-        hi = (cap - vi) / dt
-        lo = (-cap - vi) / dt
-        if vi <= cap:
-            hi = max(hi, 0.0)
-        if vi >= -cap:
-            lo = min(lo, 0.0)
-        out[i] = min(max(min(max(ui, lo), hi), -um), um)
-    return out
+    return cutoff(
+        np.asarray(u, dtype=np.float64),
+        np.asarray(v, dtype=np.float64),
+        float(dt),
+        np.asarray(vm, dtype=np.float64),
+        np.asarray(model.u_max, dtype=np.float64),
+    )
 
 
 def layer_info(
