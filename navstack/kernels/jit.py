@@ -89,3 +89,23 @@ def kernel(fn: F) -> F:
         The compiled dispatcher, typed as ``fn``.
     """
     return cast(F, numba.njit(cache=True, nogil=True)(fn))
+
+
+def ieee_kernel(fn: F) -> F:
+    """:func:`kernel` with IEEE division (numba's ``error_model="numpy"``): a division by zero
+    gives ``inf`` or NaN as in NumPy instead of raising ``ZeroDivisionError``, so numba drops
+    the zero test it puts before every division (the quad-rotor's margin search, which
+    divides by the limits and distances of thousands of surface points per tick, runs about
+    3x faster). Results are the same bits wherever no divisor is zero.
+
+    Parameters
+    ----------
+    fn : callable
+        A function numba can compile.
+
+    Returns
+    -------
+    callable
+        The compiled dispatcher, typed as ``fn``.
+    """
+    return cast(F, numba.njit(cache=True, nogil=True, error_model="numpy")(fn))

@@ -22,9 +22,11 @@ it can be cached on disk like any other (the cache holds the name, not an addres
 
 from __future__ import annotations
 
+import ctypes
 from typing import Any
 
 import llvmlite.binding as llvm  # type: ignore[import-untyped]
+import numba
 import numpy as np
 import quadprog
 from numba import types as numba_types
@@ -59,6 +61,24 @@ def _data_pointer(typingctx: Any, arr: Any) -> Any:
 
 
 _data: Any = intrinsic(_data_pointer)
+
+if numba.config.DISABLE_JIT:  # type: ignore[attr-defined]
+    # kernels run as Python: the same symbol through ctypes, arrays passed as pointers
+    _lib = ctypes.CDLL(quadprog.__file__)
+    _c_qpgen2 = _lib.qpgen2_
+    _c_qpgen2.restype = ctypes.c_int
+    _c_qpgen2.argtypes = [
+        ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p,
+        ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
+        ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int,
+    ]  # fmt: skip
+
+    def _data(arr: Any) -> Any:
+        return arr
+
+    def _qpgen2(*args: Any) -> int:
+        conv = [a.ctypes.data if isinstance(a, np.ndarray) else int(a) for a in args]
+        return int(_c_qpgen2(*conv))
 
 
 @kernel

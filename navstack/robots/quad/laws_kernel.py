@@ -16,7 +16,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from navstack.kernels.jit import kernel
+from navstack.kernels.jit import ieee_kernel
 from navstack.kernels.qp import QP_OK, qp_solve
 from navstack.robots.quad.search_kernel import EPS, margins
 
@@ -48,19 +48,19 @@ SLIDE_BRAKE = 0.1
 U_n,max; below it the wish's share of U_n,max falls linearly to none at rest."""
 
 
-@kernel
+@ieee_kernel
 def dot3(a: Array, b: Array) -> float:
     """``a · b`` of two 3-vectors, summed in order."""
     return float(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
 
 
-@kernel
+@ieee_kernel
 def norm3(a: Array) -> float:
     """``||a||`` of a 3-vector (``sqrt`` of :func:`dot3`)."""
     return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
 
 
-@kernel
+@ieee_kernel
 def tracking(
     p: Array, v: Array, r_p: Array, r_v: Array, r_a: Array, alpha: Array, u_max: Array
 ) -> Array:
@@ -72,7 +72,7 @@ def tracking(
     return out
 
 
-@kernel
+@ieee_kernel
 def accel_along(direction: Array, u_max: Array) -> Array:
     """U_k,max: the largest acceleration in the box of limits along ``direction`` (Fig 5.1),
     m/s²; ``1 / max_i(|e_i| / u_i,max)`` along the unit ``e``."""
@@ -86,7 +86,7 @@ def accel_along(direction: Array, u_max: Array) -> Array:
     return out
 
 
-@kernel
+@ieee_kernel
 def avoidance(p: Array, p_n: Array, normal: Array, u_max: Array) -> Array:
     """Unsafe-mode law (5.9): ``U_n,max`` along ``p - p_n`` (along ``normal`` on or inside the
     surface, where ``p - p_n`` does not point away), m/s²."""
@@ -96,7 +96,7 @@ def avoidance(p: Array, p_n: Array, normal: Array, u_max: Array) -> Array:
     return accel_along(away, u_max)
 
 
-@kernel
+@ieee_kernel
 def cutoff(u: Array, v: Array, dt: float, v_max: Array, u_max: Array) -> Array:
     """The velocity cut-off of section 6.1: ``u_i`` limited so that ``v_i + u_i dt`` stays
     within ``±v_i,max`` (pulling an axis beyond it back), within ``±u_i,max``, m/s²
@@ -116,7 +116,7 @@ def cutoff(u: Array, v: Array, dt: float, v_max: Array, u_max: Array) -> Array:
     return out
 
 
-@kernel
+@ieee_kernel
 def axis_step(p: float, v: float, a: float, dt: float, vmax: float) -> tuple[float, float]:
     """Exact step of one axis of (4.1) with the velocity held within ±vmax: (m, m/s)."""
     v = min(max(v, -vmax), vmax)
@@ -128,7 +128,7 @@ def axis_step(p: float, v: float, a: float, dt: float, vmax: float) -> tuple[flo
     return p + v * ts + 0.5 * a * ts * ts + cap * (dt - ts), cap
 
 
-@kernel
+@ieee_kernel
 def integrate(
     p: Array, v: Array, u: Array, delta: Array, dt: float, u_max: Array, v_max: Array
 ) -> tuple[Array, Array]:
@@ -142,7 +142,7 @@ def integrate(
     return op, ov
 
 
-@kernel
+@ieee_kernel
 def model_step(
     p: Array, v: Array, u: Array, dt: float, u_max: Array, v_max: Array
 ) -> tuple[Array, Array]:
@@ -150,7 +150,7 @@ def model_step(
     return integrate(p, v, u, np.zeros(3), dt, u_max, v_max)
 
 
-@kernel
+@ieee_kernel
 def bound_rows(
     p: Array, v: Array, low: Array, high: Array, u_max: Array, alpha: Array, rate: float
 ) -> tuple[Array, Array, Array, NDArray[np.int64]]:
@@ -181,7 +181,7 @@ def bound_rows(
     return cs[:m].copy(), gs[:m].copy(), hs[:m].copy(), ax[:m].copy()
 
 
-@kernel
+@ieee_kernel
 def bounds_clip(
     u: Array, c: Array, grad: Array, h: Array, u_max: Array, alpha: Array, rate: float
 ) -> Array:
@@ -212,7 +212,7 @@ def bounds_clip(
     return out
 
 
-@kernel
+@ieee_kernel
 def margin_rate(
     p: Array, v: Array, points: Array, u_max: Array, alpha_max: float
 ) -> tuple[Array, Array]:
@@ -242,19 +242,19 @@ def margin_rate(
     return c, grad
 
 
-@kernel
+@ieee_kernel
 def _row_dot_abs(g: Array, k: int, x: Array) -> float:
     """``|g_k| · x``, summed in order."""
     return float(abs(g[k, 0]) * x[0] + abs(g[k, 1]) * x[1] + abs(g[k, 2]) * x[2])
 
 
-@kernel
+@ieee_kernel
 def _row_dot(g: Array, k: int, x: Array) -> float:
     """``g_k · x``, summed in order."""
     return float(g[k, 0] * x[0] + g[k, 1] * x[1] + g[k, 2] * x[2])
 
 
-@kernel
+@ieee_kernel
 def shared_avoidance(
     p: Array,
     v: Array,
@@ -380,7 +380,7 @@ def shared_avoidance(
     return out, how
 
 
-@kernel
+@ieee_kernel
 def _tangent(x: Array, n: Array) -> Array:
     """``x - (x · n) n``."""
     s = dot3(x, n)
@@ -390,7 +390,7 @@ def _tangent(x: Array, n: Array) -> Array:
     return out
 
 
-@kernel
+@ieee_kernel
 def slide_direction(
     normal: Array,
     p: Array,
@@ -440,7 +440,7 @@ def slide_direction(
     return t / norm3(t)
 
 
-@kernel
+@ieee_kernel
 def slide_wish(
     u_n: Array,
     direction: Array,
@@ -466,7 +466,7 @@ def slide_wish(
     return out
 
 
-@kernel
+@ieee_kernel
 def lyapunov6(error: Array) -> float:
     """V(ε) = ½ ||ε||² of (5.7), ε shape (6,), m², summed in order."""
     s = 0.0

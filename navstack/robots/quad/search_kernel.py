@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from navstack.kernels.jit import kernel
+from navstack.kernels.jit import ieee_kernel
 
 Array = NDArray[np.float64]
 
@@ -94,7 +94,7 @@ def shifted_params(base: Array, offset: Array) -> Array:
 # -- the braking margin ---------------------------------------------------------------------
 
 
-@kernel
+@ieee_kernel
 def margin_at(
     p: Array, v: Array, speed: float, q0: float, q1: float, q2: float, u_max: Array, alpha: float
 ) -> tuple[float, float]:
@@ -119,13 +119,13 @@ def margin_at(
     return d - brake, d
 
 
-@kernel
+@ieee_kernel
 def speed_of(v: Array) -> float:
     """``||v||`` summed in order, m/s."""
     return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
 
 
-@kernel
+@ieee_kernel
 def margins(p: Array, v: Array, points: Array, u_max: Array, alpha: float) -> tuple[Array, Array]:
     """:func:`margin_at` for each row of ``points`` (shape (n, 3)): ``(g, d)``, shapes (n,)."""
     n = points.shape[0]
@@ -140,7 +140,7 @@ def margins(p: Array, v: Array, points: Array, u_max: Array, alpha: float) -> tu
 # -- region surfaces ------------------------------------------------------------------------
 
 
-@kernel
+@ieee_kernel
 def _to_local(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, float, float]:
     """Box frame coordinates of a point: ``(x - c) @ rot``."""
     a0 = x0 - prm[R_CENTER]
@@ -154,7 +154,7 @@ def _to_local(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, float
     )
 
 
-@kernel
+@ieee_kernel
 def _rotate(prm: Array, a0: float, a1: float, a2: float) -> tuple[float, float, float]:
     """A box-frame vector in the world frame: ``a @ rot.T``."""
     r = R_ROT
@@ -165,13 +165,13 @@ def _rotate(prm: Array, a0: float, a1: float, a2: float) -> tuple[float, float, 
     )
 
 
-@kernel
+@ieee_kernel
 def _clip(x: float, lo: float, hi: float) -> float:
     """``np.clip`` of one value."""
     return min(max(x, lo), hi)
 
 
-@kernel
+@ieee_kernel
 def _box_project_local(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, float, float]:
     """Closest point of the rounded box surface to a box-frame point outside the box."""
     h0, h1, h2 = prm[R_HALF], prm[R_HALF + 1], prm[R_HALF + 2]
@@ -184,7 +184,7 @@ def _box_project_local(prm: Array, x0: float, x1: float, x2: float) -> tuple[flo
     return n0 + w0 * s, n1 + w1 * s, n2 + w2 * s
 
 
-@kernel
+@ieee_kernel
 def project_point(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, float, float]:
     """Closest surface point of the region to a point outside the obstacle, m."""
     if prm[R_SHIFTED] != 0.0:
@@ -194,7 +194,7 @@ def project_point(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, f
     return _project_base(prm, x0, x1, x2)
 
 
-@kernel
+@ieee_kernel
 def _project_base(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, float, float]:
     c0, c1, c2 = prm[R_CENTER], prm[R_CENTER + 1], prm[R_CENTER + 2]
     if prm[R_KIND] == SPHERE:
@@ -208,7 +208,7 @@ def _project_base(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, f
     return y0 + c0, y1 + c1, y2 + c2
 
 
-@kernel
+@ieee_kernel
 def normal_at(prm: Array, q0: float, q1: float, q2: float) -> tuple[float, float, float]:
     """Outward unit normal of the region surface at a surface point."""
     if prm[R_SHIFTED] != 0.0:
@@ -224,7 +224,7 @@ def normal_at(prm: Array, q0: float, q1: float, q2: float) -> tuple[float, float
     return _rotate(prm, w0 / n, w1 / n, w2 / n)
 
 
-@kernel
+@ieee_kernel
 def signed_distance(prm: Array, p: Array) -> tuple[float, Array]:
     """Signed distance from ``p`` to the region surface (m, negative inside) and the nearest
     surface point, shape (3,)."""
@@ -276,7 +276,7 @@ def signed_distance(prm: Array, p: Array) -> tuple[float, Array]:
     return d, out
 
 
-@kernel
+@ieee_kernel
 def coarse(prm: Array, samples: Array, p: Array) -> tuple[Array, float]:
     """Surface samples covering everything the robot at ``p`` can see (shape (n, 3), m) and
     their spacing (m): a sphere's visible cap on rings of equal polar step (a little beyond
@@ -332,7 +332,7 @@ def coarse(prm: Array, samples: Array, p: Array) -> tuple[Array, float]:
 # -- the search -----------------------------------------------------------------------------
 
 
-@kernel
+@ieee_kernel
 def coarse_error_bound(spacing: float, speed: float, distance: float, decel: float) -> float:
     """How far a coarse search's minimum may lie above the true one, m:
     ``0.5 h (1 + ||v||² / (decel · d)) + 1 cm`` (:func:`navstack.robots.quad.geometry.
@@ -340,7 +340,7 @@ def coarse_error_bound(spacing: float, speed: float, distance: float, decel: flo
     return 0.5 * spacing * (1.0 + speed * speed / (max(decel, 1e-9) * max(distance, 1e-3))) + 0.01
 
 
-@kernel
+@ieee_kernel
 def _first_min(x: Array) -> int:
     """``np.argmin``: the first smallest entry (the first NaN if any)."""
     k = 0
@@ -352,7 +352,7 @@ def _first_min(x: Array) -> int:
     return k
 
 
-@kernel
+@ieee_kernel
 def pattern_search(
     prm: Array,
     p: Array,
@@ -410,14 +410,14 @@ def pattern_search(
     return q, best
 
 
-@kernel
+@ieee_kernel
 def _dist(a: Array, b: Array) -> float:
     """``sqrt(sum((a - b)²))`` over 3 entries, m."""
     x0, x1, x2 = a[0] - b[0], a[1] - b[1], a[2] - b[2]
     return math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
 
 
-@kernel
+@ieee_kernel
 def closest_point(
     prm: Array,
     samples: Array,
@@ -488,7 +488,7 @@ def closest_point(
     return q[k].copy(), best[k], _dist(q[k], p), h
 
 
-@kernel
+@ieee_kernel
 def refine_from(
     prm: Array,
     p: Array,
@@ -508,7 +508,7 @@ def refine_from(
     return q[0].copy(), best[0], _dist(q[0], p)
 
 
-@kernel
+@ieee_kernel
 def project_rows(prm: Array, x: Array) -> Array:
     """:func:`project_point` for each row of ``x`` (shape (n, 3)), m."""
     out = np.empty_like(x)
@@ -517,7 +517,7 @@ def project_rows(prm: Array, x: Array) -> Array:
     return out
 
 
-@kernel
+@ieee_kernel
 def box_frame_rows(prm: Array, x: Array) -> Array:
     """The box's rounded surface points closest to box-frame points ``x`` (shape (n, 3)),
     in the box frame, m (the box's coarse samples before they are placed)."""
@@ -527,7 +527,7 @@ def box_frame_rows(prm: Array, x: Array) -> Array:
     return out
 
 
-@kernel
+@ieee_kernel
 def normal_rows(prm: Array, q: Array) -> Array:
     """:func:`normal_at` for each row of ``q`` (shape (n, 3))."""
     out = np.empty_like(q)
@@ -536,7 +536,7 @@ def normal_rows(prm: Array, q: Array) -> Array:
     return out
 
 
-@kernel
+@ieee_kernel
 def accel_norms(directions: Array, u_max: Array) -> Array:
     """||U_k,max|| for unit directions (rows of ``directions``, shape (n, 3)): where each ray
     meets the box ``|u_i| <= u_i,max``, ``1 / max_i(|e_i| / u_i,max)`` (Fig 5.1), m/s²."""

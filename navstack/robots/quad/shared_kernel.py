@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from navstack.kernels.jit import kernel
+from navstack.kernels.jit import ieee_kernel
 from navstack.robots.quad.laws_kernel import (
     accel_along,
     avoidance,
@@ -137,7 +137,7 @@ def initial_memory() -> Array:
     return m
 
 
-@kernel
+@ieee_kernel
 def _ball(prm: Array, q: Array, w: Array, threshold: float) -> tuple[Array, float]:
     """Ball holding every point with margin <= ``threshold`` for the state ``(q, w)`` (centre,
     m; radius, m).
@@ -155,14 +155,14 @@ def _ball(prm: Array, q: Array, w: Array, threshold: float) -> tuple[Array, floa
     return centre, 0.5 * k * speed + threshold
 
 
-@kernel
+@ieee_kernel
 def _dist3(a: Array, b: Array) -> float:
     """``||a - b||``, m."""
     x0, x1, x2 = a[0] - b[0], a[1] - b[1], a[2] - b[2]
     return math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
 
 
-@kernel
+@ieee_kernel
 def _set_worst(
     out: Array, point: Array, margin: float, distance: float, cand: int, spacing: float
 ) -> None:
@@ -174,7 +174,7 @@ def _set_worst(
     out[W_SPACING] = spacing
 
 
-@kernel
+@ieee_kernel
 def worst_point(
     prm: Array,
     p: Array,
@@ -276,7 +276,7 @@ def worst_point(
     return out
 
 
-@kernel
+@ieee_kernel
 def _sticky(
     prm: Array,
     p: Array,
@@ -317,7 +317,7 @@ def _sticky(
     return out
 
 
-@kernel
+@ieee_kernel
 def _near(
     prm: Array,
     p: Array,
@@ -391,7 +391,7 @@ def _near(
     return worst, near
 
 
-@kernel
+@ieee_kernel
 def _bounded(prm: Array, u: Array, p: Array, v: Array) -> Array:
     """The tracking command held to the bounds' rows (with the slide and the shared
     avoidance command; unchanged without, or where no face can bind)."""
@@ -407,7 +407,7 @@ def _bounded(prm: Array, u: Array, p: Array, v: Array) -> Array:
     return bounds_clip(u, c, g, h, u_max, alpha, prm[P_RATE])
 
 
-@kernel
+@ieee_kernel
 def _entry_state(
     prm: Array, p: Array, v: Array, ref: Array, dt: float
 ) -> tuple[Array, Array, Array]:
@@ -422,7 +422,7 @@ def _entry_state(
     return u_s, p1, v1
 
 
-@kernel
+@ieee_kernel
 def sensing_ball(
     prm: Array, p: Array, v: Array, ref: Array, dt: float, zeta: int, obstacle_speed: float
 ) -> tuple[Array, float]:
@@ -447,7 +447,7 @@ def sensing_ball(
     return p.copy(), rng + 0.05
 
 
-@kernel
+@ieee_kernel
 def _exit_test(
     prm: Array,
     p: Array,
@@ -513,7 +513,7 @@ def _exit_test(
     return margin, 0, first
 
 
-@kernel
+@ieee_kernel
 def barrier_row_point(
     region: Array, p: Array, v: Array, point: Array, margin: float, u_max: Array, a_max: float
 ) -> Array:
@@ -534,7 +534,7 @@ def barrier_row_point(
     return q if g <= margin else point.copy()
 
 
-@kernel
+@ieee_kernel
 def shared_step(
     prm: Array,
     p: Array,
