@@ -487,6 +487,10 @@ def shared_avoidance_command(
         wish is not None, _f(wish) if wish is not None else _ZERO3, _f(b.c),
         np.ascontiguousarray(b.grad, dtype=np.float64), _f(b.margins),
     )  # fmt: skip
+    if how == lk.HOW_THESIS:
+        return u_n, "thesis"  # the command itself, unchanged
+    if how == lk.HOW_SLIDE and wish is not None:
+        return np.asarray(wish, dtype=np.float64), "slide"
     return u, lk.HOW_NAMES[how]
 
 
