@@ -97,6 +97,7 @@ __all__ = [
 ]
 
 Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
 SwitchKind = Literal["lookahead", "literal"]
 SearchMode = Literal["coarse", "band", "full"]
 
@@ -327,6 +328,9 @@ class QuadSharedController:
         self._names: list[str] = []
         sw = config.switch
         self._exit_tau = sw.exit_horizon / sw.exit_steps
+        self._packed_key: tuple[int, ...] = ()
+        self._packed: tuple[Array, Array, IntArray, IntArray, IntArray] | None = None
+        self._packed_regions: list[Region] = []
 
     def initial_memory(self) -> QuadMemory:
         """Memory at the start of a run (tracking)."""
@@ -396,6 +400,29 @@ class QuadSharedController:
             p[K.P_UMAX : K.P_UMAX + 3],
         )
 
+    def _regions(
+        self, candidates: Sequence[Candidate]
+    ) -> tuple[Array, Array, IntArray, IntArray, IntArray]:
+        """The candidates' region arrays for the kernel (parameters, coarse samples one after
+        another with their starts and counts, obstacle keys), kept while the same region
+        objects come back in the same order (the sensor returns the same candidates for many
+        ticks in a row; a moving obstacle's region is a new object every tick)."""
+        key = tuple(id(c.region) for c in candidates)
+        if key == self._packed_key and self._packed is not None:
+            return self._packed
+        params = np.stack([c.region.params for c in candidates])
+        counts = np.array([len(c.region.samples) for c in candidates], dtype=np.int64)
+        starts = np.zeros(len(candidates), dtype=np.int64)
+        np.cumsum(counts[:-1], out=starts[1:])
+        samples = (
+            np.concatenate([c.region.samples for c in candidates]) if counts.sum() else _NO_POINTS
+        )
+        ids = np.array([self._key(c.region.obstacle_id) for c in candidates], dtype=np.int64)
+        self._packed_key = key
+        self._packed = (params, samples, starts, counts, ids)
+        self._packed_regions = [c.region for c in candidates]  # keeps the ids in the key alive
+        return self._packed
+
     def _memory_array(self, memory: QuadMemory) -> Array:
         mem = K.initial_memory()
         mem[K.M_ZETA] = memory.zeta
@@ -459,20 +486,11 @@ class QuadSharedController:
             refs = reference_row(ref)[None, :]
         k = len(candidates)
         if k:
-            params = np.stack([c.region.params for c in candidates])
-            counts = np.array([len(c.region.samples) for c in candidates], dtype=np.int64)
-            starts = np.zeros(k, dtype=np.int64)
-            np.cumsum(counts[:-1], out=starts[1:])
-            samples = (
-                np.concatenate([c.region.samples for c in candidates])
-                if counts.sum()
-                else _NO_POINTS
-            )
+            params, samples, starts, counts, ids = self._regions(candidates)
             clear = np.array([c.clearance for c in candidates], dtype=np.float64)
             origin = np.asarray(candidates[0].origin, dtype=np.float64)
             vel = np.stack([c.velocity for c in candidates]).astype(np.float64)
             moving = np.array([c.moving for c in candidates], dtype=np.bool_)
-            ids = np.array([self._key(c.region.obstacle_id) for c in candidates], dtype=np.int64)
         else:
             params, samples, starts, counts = _NO_PARAMS, _NO_POINTS, _NO_INT, _NO_INT
             clear, origin, vel = np.zeros(0), np.zeros(3), _NO_POINTS
