@@ -65,7 +65,7 @@ fixed minimising point is the rate of the minimum over the surface, so it holds 
 it moves along the plate. The wish only chooses *which* command meeting the rows is flown;
 any command meeting them keeps every near obstacle's (5.2); the obstacles left out of the rows
 have ``g_k`` above ``R / κ``, where every command in the box meets their row (``|ġ_k| <= R``,
-the band of ``QuadSharedController._near``). Where no command meets them all the max-min
+the band of ``shared_kernel._near``). Where no command meets them all the max-min
 branch is unchanged and ignores the wish. Two conditions make "the rows" mean that
 (:func:`~navstack.robots.quad.shared.barrier_row_point`): the envelope theorem holds at the
 minimising point only, and a point searched to 1 cm a few millimetres from the surface gives a
