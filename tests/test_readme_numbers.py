@@ -162,6 +162,7 @@ TICK = "compute per tick (µs)"
 BT_ROW = ({"spec": "bug_trap_1000"},)
 STRESS = "bug_trap_stress/report.md"
 HA_BT = "held_alpha_bug_trap/report.md"
+QFN = "quad_field_navigation/report.md"
 HA_F = "held_alpha_field/report.md"
 STRESS_IN = ({"spec": "bug_trap_stress", "assumptions": "within"},)
 STRESS_OUT = ({"spec": "bug_trap_stress", "assumptions": "⚠ OUTSIDE:"},)
@@ -212,6 +213,31 @@ CHECKS = (
         one(none_of),
     ),
     Check(README, "δ̄ = 0.03,\n{} of 216 entered", STRESS, STRESS_OUT, "violations", one(same)),
+    # the quad field on the navigation defaults
+    Check(
+        README,
+        "had **0 violations**\n(worst −0.03 mm, inside the 1 mm tolerance) and success {} /",
+        QFN,
+        ({"planner": "none"},),
+        SUCCESS,
+        one(percent),
+    ),
+    Check(
+        README,
+        "inside the 1 mm tolerance) and success 99.6 % / {}",
+        QFN,
+        ({"planner": "rrt"},),
+        SUCCESS,
+        one(percent),
+    ),
+    Check(
+        README,
+        "the same 1,000 trials had **{} violations**",
+        QFN,
+        ({"planner": "none"},),
+        "violations",
+        one(same),
+    ),
     # held at the controller's alpha with the guard told alpha
     Check(
         README,
