@@ -21,6 +21,7 @@ from typing import Any
 
 from navstack.errors import NavstackError
 from navstack.experiments.backends import MAX_WORKERS
+from navstack.experiments.stats import GroupStats
 from navstack.outpaths import check_args, check_file, check_folder, path_arg
 
 EXIT_ERRORS = 1
@@ -234,19 +235,29 @@ def run_montecarlo(args: argparse.Namespace) -> int:
     return EXIT_ERRORS if summary.errors else 0
 
 
+def outcome_line(g: GroupStats) -> str:
+    """One group's line after a batch: trials, success, violations and the worst clearance,
+    or that no trial ran (every one raised) instead of counts over none."""
+    from navstack.experiments.report import success_text
+
+    if g.ran == 0:
+        return f"{g.label}: {g.n} trial(s), no trials ran ({g.errors} raised)"
+    return (
+        f"{g.label}: {g.n} trial(s), success {success_text(g)}, "
+        f"{g.violations} violation(s), worst clearance - r = {g.worst_clearance_minus_r:+.4f} m"
+    )
+
+
 def _print_outcome(db: Path, spec_hash: str) -> None:
     """One line per group (success rate, violations) and the safety claim."""
-    from navstack.experiments.report import claim_text, load_rows, success_text, summarize
+    from navstack.experiments.report import claim_text, load_rows, summarize
     from navstack.experiments.store import open_existing
 
     with open_existing(db) as store:
         rows, _ = load_rows(store, spec_hash)
     groups = summarize(rows)
     for g in groups:
-        print(
-            f"  {g.label}: {g.n} trial(s), success {success_text(g)}, "
-            f"{g.violations} violation(s), worst clearance - r = {g.worst_clearance_minus_r:+.4f} m"
-        )
+        print(f"  {outcome_line(g)}")
     print(f"  {claim_text(groups)}")
 
 

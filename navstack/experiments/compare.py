@@ -37,7 +37,12 @@ from numpy.typing import NDArray
 
 from navstack.errors import NavstackError
 from navstack.experiments.report import load_rows
-from navstack.experiments.stats import VIOLATION_TOLERANCE, LayerStats, wilson_interval
+from navstack.experiments.stats import (
+    NO_TRIALS,
+    VIOLATION_TOLERANCE,
+    LayerStats,
+    wilson_interval,
+)
 from navstack.experiments.store import open_existing
 from navstack.robots.registry import robot_for_trial_kind
 
@@ -219,8 +224,8 @@ def table_row(g: LayerStats) -> list[str]:
         g.planner,
         f"{g.n} / {g.planned}",
         success_text(g),
-        str(g.collisions),
-        str(g.violations),
+        str(g.collisions) if g.ran else NO_TRIALS,
+        str(g.violations) if g.ran else NO_TRIALS,
         worst,
         median,
         _median_iqr(s["time_to_goal"]),

@@ -16,7 +16,13 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from navstack.experiments.stats import FaultStats, is_violation, row_clearance, wilson_interval
+from navstack.experiments.stats import (
+    NO_TRIALS,
+    FaultStats,
+    is_violation,
+    row_clearance,
+    wilson_interval,
+)
 from navstack.robots.unicycle.laws import LAWS as UNICYCLE_LAWS
 from navstack.sim.faults import CONTROLLER_ALPHA, FAULT_NAMES, THESIS_DISTURBANCE_BOUND
 
@@ -166,9 +172,9 @@ def fault_table(stats: Sequence[FaultStats]) -> tuple[tuple[str, ...], list[list
                 s.fault if s.label in ("none", f"{s.fault}={s.size:g}") else s.label,
                 size_text(s.fault, s.size, s.law),
                 str(s.n) + (f" (+{s.errors} errors)" if s.errors else ""),
-                str(s.violations),
+                str(s.violations) if s.n else NO_TRIALS,
                 _pct(s.violation_rate, s.violation_low, s.violation_high),
-                str(s.collisions),
+                str(s.collisions) if s.n else NO_TRIALS,
                 "–" if not math.isfinite(worst) else f"{worst:+.4f}",
                 _pct(s.success_rate, s.success_low, s.success_high),
             ]

@@ -28,6 +28,7 @@ from numpy.typing import NDArray
 
 from navstack.errors import NavstackError
 from navstack.experiments.stats import (
+    NO_TRIALS,
     GroupStats,
     is_violation,
     row_clearance,
@@ -311,8 +312,8 @@ def summary_row(g: GroupStats) -> list[str]:
         str(g.errors),
         success_text(g),
         ", ".join(f"{k} {v}" for k, v in g.statuses.items()),
-        str(g.collisions),
-        str(g.violations),
+        str(g.collisions) if g.ran else NO_TRIALS,
+        str(g.violations) if g.ran else NO_TRIALS,
         _fmt(g.worst_clearance_minus_r, 5),
         _median_iqr(s["time_to_goal"]),
         _median_iqr(s["path_length"]),

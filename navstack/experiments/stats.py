@@ -50,6 +50,11 @@ def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, floa
     return lo, hi
 
 
+NO_TRIALS = "no trials"
+"""What a count cell says for a group in which no trial ran (every one raised): a count of 0
+there would read as a result."""
+
+
 @dataclass(frozen=True, kw_only=True)
 class GroupStats:
     """The numbers of one group of trials.

@@ -362,7 +362,7 @@ def check_claim(claim: Claim, runs: dict[str, RunOutcome]) -> ClaimResult:
         return ClaimResult(claim=claim, values=values, holds=_compare(claim.op, v, w))
     labels = list(runs) if claim.run == "all" else [claim.run]
     values = {}
-    holds = True
+    holds = bool(labels)  # a claim over no run is not shown to hold
     for label in labels:
         v = runs[label].metrics.get(claim.metric, math.nan)
         values[label] = v

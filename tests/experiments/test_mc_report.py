@@ -262,3 +262,41 @@ def test_arena_log_converts_with_ompl_benchmark_statistics(results: Path, tmp_pa
     got = sorted((planners[p][len("geometric_") :], round(t, 6), s) for p, t, _, _, s in runs)
     assert got == expected
     assert all(solved == 1 and status == 6 for _, _, solved, status, _ in runs)
+
+
+def test_a_group_where_no_trial_ran_says_no_trials_in_every_cell(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """Every trial of the group raised: its count cells, the batch's outcome line, the safety
+    line and the fault table say "no trials", never a 0 count or "holds" over none."""
+    from navstack.experiments.command import outcome_line
+    from navstack.experiments.fault_report import fault_table, summarize_faults
+    from navstack.experiments.report import claim_text, summary_row
+
+    rows = [_row(i, "error", None, params={"faults": {"dropout": 5}}) for i in range(3)]
+    (g,) = summarize(rows)
+    assert (g.n, g.ran, g.errors) == (3, 0, 3)
+    cells = dict(zip(("collisions", "violations"), summary_row(g)[10:12], strict=True))
+    assert cells == {"collisions": "no trials", "violations": "no trials"}
+    assert outcome_line(g).endswith("no trials ran (3 raised)")
+    assert "violation(s)" not in outcome_line(g)
+    text = claim_text([g])
+    assert "no trials within the assumptions" in text and "holds" not in text
+    (f,) = summarize_faults(rows)
+    _, (cells_f,) = fault_table([f])
+    assert cells_f[4] == "no trials" and cells_f[6] == "no trials" and cells_f[5] == "–"
+    md = build_report([g], [], db_name="x", figures=False).markdown()
+    assert "holds" not in md and "| no trials | no trials |" in md
+
+
+def test_committed_reports_claim_nothing_over_zero_trials() -> None:
+    """No committed Monte Carlo report states a result over 0 trials (the wording the report
+    writer once printed, ``0 violation(s) in 0 trial(s) ...: holds``)."""
+    reports = sorted((ROOT / "experiments" / "montecarlo" / "reports").glob("*/report.*"))
+    assert len(reports) >= 20
+    stale = [
+        str(p.relative_to(ROOT))
+        for p in reports
+        if p.suffix in (".md", ".html") and "in 0 trial(s)" in p.read_text(encoding="utf-8")
+    ]
+    assert stale == []
