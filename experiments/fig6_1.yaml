@@ -18,6 +18,8 @@ claims:
   - {run: translational, metric: switches, op: ">=", value: 1, why: "the sphere forces avoidance"}
   - {run: translational, metric: lyapunov_rise_max_tracking, op: "<=", value: 1.0e-9,
      why: "V (5.7) never rises between ticks in tracking mode with the same goal, m^2"}
+  - {run: translational, metric: lyapunov_rise_bound_ratio_avoidance, op: "<=", value: 1.0,
+     why: "every rise of V (5.7) between two avoidance ticks is within |eps| s + |eps_nu| |dv| + (s^2 + |dv|^2) / 2, s = dt |v| + |dp_n| (the expansion of (5.7) over one tick): V grows no faster than the robot's own motion and its reference's step allow (largest rise / bound)"}
 thesis:
   - quote: >
       This Lyapunov derivative is monotonically decreasing and therefore shows that the system
@@ -31,11 +33,17 @@ thesis:
     op: "<="
     value: 1.0e-9
     reason: >
-      V is the goal-tracking error's (5.7); in avoidance the controller brakes away from the
-      sphere (its own subsystem with its own argument), not toward the goal, so the goal's V
-      may rise there; the rise is the number shown, in the ticks counted by
-      lyapunov_rising_ticks_avoidance (metrics.csv); in tracking V never rises (a guarantee
-      above)
+      in avoidance V is the unsafe mode's (5.7), of eps = (p_n - p, eps_nu); the proof of
+      (5.10)-(5.11) takes eps_nu and U_n,max to point the same way and p_n to move with the
+      robot's tangential velocity. Neither holds at every tick: once the braking has reversed
+      the normal velocity the robot recedes (eps . eps_nu > 0, counted in
+      lyapunov_rising_ticks_avoidance_receding), and the package holds or re-chooses p_n, so
+      a tangential step lengthens p_n - p while the robot still closes in
+      (lyapunov_rising_ticks_avoidance_closing, largest rise lyapunov_rise_max_avoidance_closing);
+      the largest rise is the tick at which p_n is re-chosen on the sphere
+      (lyapunov_rising_ticks_avoidance_rechosen), a new reference as a new waypoint is.
+      Every rise stays within the one-tick bound of a guarantee above
+      (lyapunov_rise_bound_ratio_avoidance <= 1); in tracking V never rises (a guarantee)
   - quote: >
       It is clear that although the robot is reaching maximum acceleration and velocity it
       always stays out of the avoidance region around the obstacle and reaches the goal

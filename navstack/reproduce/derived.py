@@ -130,6 +130,93 @@ def lyapunov_rises(
     return (float(rise.max()) if rising.any() else 0.0), int(np.count_nonzero(rising))
 
 
+def avoidance_rise_analysis(
+    lyapunov: NDArray[np.float64],
+    zeta: NDArray[Any],
+    goal_index: NDArray[Any],
+    error: NDArray[np.float64],
+    velocity: NDArray[np.float64],
+    p_n: NDArray[np.float64],
+    dt: float,
+) -> dict[str, float | int]:
+    """Why and by how much the quad-rotor's V (5.7) rises between two avoidance ticks.
+
+    In avoidance V is that of the unsafe mode's error ``ε = (p_n - p, ε_ν)``, ``ε_ν`` the
+    velocity component along the obstacle normal (section 5.2). The proof of (5.10)-(5.11)
+    takes ``ε_ν`` and ``U_n,max`` to point the same way and the reference ``p_n`` to move with
+    the robot's tangential velocity. A rise is counted as *receding* when ``ε · ε_ν > 0`` at
+    its first tick (the braking has reversed the normal velocity: the robot moves away from the
+    obstacle and the premise fails) and as *closing* otherwise (the robot still approaches;
+    the package's ``p_n`` is held or re-chosen rather than moved tangentially, so the robot's
+    tangential step lengthens ``p_n - p``). A rise whose ``p_n`` stepped farther than the
+    robot (``|Δp_n| > dt |v|``: the nearest point re-chosen, a new reference) is counted as
+    *re-chosen* instead.
+
+    Every rise is compared with the bound that expanding (5.7) over one tick gives:
+    ``ΔV <= |ε| s + |ε_ν| |Δv| + (s² + |Δv|²) / 2`` with ``s = dt |v| + |Δp_n|``, i.e. V grows
+    no faster than the robot's own motion and its reference's step allow
+    (``|Δ(p_n - p)| <= s``, ``|Δε_ν| <= |Δv|``).
+
+    Parameters
+    ----------
+    lyapunov : ndarray, shape (n,)
+        V per tick, m².
+    zeta, goal_index : ndarray, shape (n,)
+        Switch signal and waypoint index per tick.
+    error : ndarray, shape (n, 6)
+        ε per tick: position part (m) then velocity part (m/s).
+    velocity : ndarray, shape (n, 3)
+        Robot velocity per tick, m/s.
+    p_n : ndarray, shape (n, 3)
+        The avoidance reference (nearest point on the avoidance region) per tick, m.
+    dt : float
+        Tick, s.
+
+    Returns
+    -------
+    dict
+        ``lyapunov_rising_ticks_avoidance_receding``, ``..._closing`` and ``..._rechosen``
+        (counts),
+        ``lyapunov_rise_max_avoidance_closing`` (m²), ``lyapunov_rise_bound_ratio_avoidance``
+        (the largest rise over its bound, 0 when V never rises).
+    """
+    zero: dict[str, float | int] = {
+        "lyapunov_rising_ticks_avoidance_receding": 0,
+        "lyapunov_rising_ticks_avoidance_closing": 0,
+        "lyapunov_rising_ticks_avoidance_rechosen": 0,
+        "lyapunov_rise_max_avoidance_closing": 0.0,
+        "lyapunov_rise_bound_ratio_avoidance": 0.0,
+    }
+    if lyapunov.size < 2:
+        return zero
+    same = (zeta[1:] == 1) & (zeta[:-1] == 1) & (goal_index[1:] == goal_index[:-1])
+    rise = np.diff(lyapunov)
+    k = np.nonzero(same & np.isfinite(rise) & (rise > LYAPUNOV_TOLERANCE))[0]
+    if k.size == 0:
+        return zero
+    eps, eps_nu = error[k, :3], error[k, 3:]
+    receding = np.einsum("ij,ij->i", eps, eps_nu) > 0.0
+    speed = np.linalg.norm(velocity[k], axis=1)
+    dv = np.linalg.norm(velocity[k + 1] - velocity[k], axis=1)
+    dpn = np.linalg.norm(p_n[k + 1] - p_n[k], axis=1)
+    step = dt * speed + dpn
+    bound = (
+        np.linalg.norm(eps, axis=1) * step
+        + np.linalg.norm(eps_nu, axis=1) * dv
+        + 0.5 * (step**2 + dv**2)
+    )
+    dpn_far = dpn > dt * speed
+    closing = rise[k][~receding & ~dpn_far]
+    ratio = np.where(bound > 0.0, rise[k] / np.maximum(bound, 1e-300), math.inf)
+    return {
+        "lyapunov_rising_ticks_avoidance_receding": int(np.count_nonzero(receding & ~dpn_far)),
+        "lyapunov_rising_ticks_avoidance_closing": int(closing.size),
+        "lyapunov_rising_ticks_avoidance_rechosen": int(np.count_nonzero(dpn_far)),
+        "lyapunov_rise_max_avoidance_closing": float(closing.max()) if closing.size else 0.0,
+        "lyapunov_rise_bound_ratio_avoidance": float(ratio.max()),
+    }
+
+
 def settled_rms(t: NDArray[np.float64], error: NDArray[np.float64]) -> tuple[float, float, float]:
     """RMS and largest tracking error after the transient, and when the transient ended.
 
@@ -205,7 +292,9 @@ def derived_metrics(result: Any) -> dict[str, Any]:
         (unicycle);
         ``tracking_error_rms_settled``, ``tracking_error_max_settled`` (m), ``settled_at`` (s)
         (a quad following a moving target); ``lyapunov_rise_max_tracking``,
-        ``lyapunov_rise_max_avoidance`` (m²) and ``lyapunov_rising_ticks_*`` (both robots).
+        ``lyapunov_rise_max_avoidance`` (m²) and ``lyapunov_rising_ticks_*`` (both robots);
+        the quad-rotor's avoidance rises by cause and against their bound
+        (:func:`avoidance_rise_analysis`).
     """
     out: dict[str, Any] = {}
     t = getattr(result, "t", None)
@@ -235,4 +324,15 @@ def derived_metrics(result: Any) -> dict[str, Any]:
             rise, n = lyapunov_rises(lyap, zeta, gi, mode)
             out[f"lyapunov_rise_max_{name}"] = rise
             out[f"lyapunov_rising_ticks_{name}"] = n
+        error, velocity = getattr(result, "error", None), getattr(result, "velocity", None)
+        p_n = getattr(result, "p_n", None)
+        if (
+            isinstance(error, np.ndarray)
+            and error.ndim == 2
+            and error.shape[1] == 6
+            and isinstance(velocity, np.ndarray)
+            and isinstance(p_n, np.ndarray)
+        ):
+            args = (lyap, zeta, gi, error, velocity, p_n, result.dt)
+            out.update(avoidance_rise_analysis(*args))
     return out

@@ -119,6 +119,8 @@ def write_experiment(out: Path, result: ExperimentResult, *, figures: bool = Tru
         written += _overview(out, result)
     claimed = [c.claim.metric for c in (*result.claims, *result.thesis)]
     claimed += [m.replace("_rise_max_", "_rising_ticks_") for m in claimed if "_rise_max_" in m]
+    if any(m.startswith("lyapunov_") for m in claimed):  # with V's counts by cause
+        claimed += [m for r in result.runs.values() for m in r.metrics if m.startswith("lyapunov_")]
     wanted = list(dict.fromkeys([*TABLE_COLUMNS, *claimed]))
     columns = [c for c in wanted if any(c in r.metrics for r in result.runs.values())]
     p = out / "metrics.csv"

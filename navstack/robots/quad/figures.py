@@ -4,7 +4,8 @@
   the plan and its waypoints (and, when it differs, the translational model's desired path
   above the flown one);
 - :func:`quad_plan_figure`: a 3-D plan alone (tree, raw and simplified path), 3-D and top-down;
-- :func:`quad_position_figure`: position components over time with the reference;
+- :func:`quad_position_figure`: position components over time with the reference and the
+  obstacles' slices at the robot's position (Fig 6.1's component view);
 - :func:`quad_motion_figure`: accelerations and velocities with their limits;
 - :func:`quad_lyapunov_figure`: V(ε) over time with the unsafe intervals (ζ = 1) shaded, and
   the clearance minus r.
@@ -33,6 +34,7 @@ from numpy.typing import NDArray
 
 from navstack.planning.types import PlanResult, path_length
 from navstack.robots.quad.result import QuadResult
+from navstack.robots.quad.slices import box_slice, sphere_slice
 from navstack.viz.map_artist import motion_track, track_arrow
 from navstack.viz.projection import STATIC_3D_COLOR, UNPLANNED_3D_COLOR, draw_projected
 from navstack.world.shapes import Box, Sphere
@@ -414,22 +416,69 @@ def _head(label: str, map_name: str | None) -> str:
     return f"{map_name}, {label}" if map_name else label
 
 
+def _draw_slices(ax: Axes, res: QuadResult, spec: MapSpec) -> None:
+    """The obstacles' slices through the robot's position along each axis (Fig 6.1's component
+    view, :mod:`~navstack.robots.quad.slices`): the obstacle's interval filled in the
+    component's colour (gid ``"slice:<id>:<axis>"``), a sphere's avoidance region (radius grown
+    by r) as dotted ends (``"slice-region:<id>:<axis>:lo"`` / ``":hi"``). Moving obstacles are
+    left out (their slice would need their position at each tick)."""
+    for ob in spec.all_obstacles:
+        if ob.id in spec.motion or not isinstance(ob, Sphere | Box) or ob.dim != 3:
+            continue
+        for k in range(3):
+            if isinstance(ob, Sphere):
+                lo, hi = sphere_slice(ob, res.position, k)
+            else:
+                lo, hi = box_slice(ob, res.position, k)
+            cut = np.isfinite(lo)
+            if not cut.any():
+                continue
+            ax.fill_between(
+                res.t, np.where(cut, lo, 0.0), np.where(cut, hi, 0.0), where=cut,
+                color=_COLORS[k], alpha=0.3, linewidth=0, gid=f"slice:{ob.id}:{_AXES[k]}",
+            )  # fmt: skip
+            if isinstance(ob, Sphere):
+                rlo, rhi = sphere_slice(ob, res.position, k, grow=res.r)
+                for end, vals in (("lo", rlo), ("hi", rhi)):
+                    ax.plot(
+                        res.t, vals, ":", color=_COLORS[k], linewidth=0.9,
+                        gid=f"slice-region:{ob.id}:{_AXES[k]}:{end}",
+                    )  # fmt: skip
+
+
 def quad_position_figure(
-    results: Mapping[str, QuadResult], *, map_name: str | None = None
+    results: Mapping[str, QuadResult],
+    *,
+    map_name: str | None = None,
+    spec: MapSpec | None = None,
 ) -> Figure:
     """Position components over time (solid) with the reference (dashed), unsafe shaded;
-    each panel titled with the map's name (if given) and the run's label."""
+    each panel titled with the map's name (if given) and the run's label. With ``spec``, each
+    static obstacle's slice through the robot's position along each axis is drawn in the
+    component's colour (the thesis's Fig 6.1 component view: the robot's component stays out
+    of the filled band, and out of a sphere's dotted avoidance-region ends)."""
     _check(results)
     fig = Figure(figsize=(9, 2.6 * len(results)))
     axes = fig.subplots(len(results), 1, squeeze=False)[:, 0]
     for ax, (label, res) in zip(axes, results.items(), strict=True):
         _shade(ax, res)
+        if spec is not None:
+            _draw_slices(ax, res, spec)
         for k in range(3):
-            ax.plot(res.t, res.position[:, k], color=_COLORS[k], label=_AXES[k])
+            ax.plot(
+                res.t,
+                res.position[:, k],
+                color=_COLORS[k],
+                label=_AXES[k],
+                gid=f"position:{_AXES[k]}",
+            )
             ax.plot(res.t, res.reference[:, k], "--", color=_COLORS[k], linewidth=0.8)
         ax.set_ylabel("position (m)")
+        what = "; band: obstacle slice at the robot's position, dotted: its avoidance region"
         ax.set_title(
-            f"{_head(label, map_name)}: position (dashed: reference; shaded: ζ = 1)", fontsize=9
+            f"{_head(label, map_name)}: position (dashed: reference; shaded: ζ = 1"
+            f"{what if spec is not None else ''})",
+            fontsize=9,
         )
         ax.legend(loc="best", fontsize=7)
     axes[-1].set_xlabel("t (s)")

@@ -115,7 +115,7 @@ class QuadKind:
 
         return {
             "path.png": figures.quad_path_figure(spec, results),
-            "position.png": figures.quad_position_figure(results, map_name=spec.name),
+            "position.png": figures.quad_position_figure(results, map_name=spec.name, spec=spec),
             "motion.png": figures.quad_motion_figure(results, map_name=spec.name),
             "lyapunov.png": figures.quad_lyapunov_figure(results, map_name=spec.name),
         }
