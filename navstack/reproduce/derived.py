@@ -217,10 +217,36 @@ def avoidance_rise_analysis(
     }
 
 
-def settled_rms(t: NDArray[np.float64], error: NDArray[np.float64]) -> tuple[float, float, float]:
+def tracking_start(t: NDArray[np.float64], reference: NDArray[np.float64]) -> float:
+    """When the moving target starts moving horizontally (the end of a take-off's climb), s.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Tick times, s.
+    reference : ndarray, shape (n, 3)
+        The target's position per tick, m.
+
+    Returns
+    -------
+    float
+        The time of the tick before the first horizontal step of the target (``t[0]`` when
+        it moves from the first tick; NaN when it never moves horizontally).
+    """
+    if t.size < 2:
+        return math.nan
+    step = np.linalg.norm(np.diff(reference[:, :2], axis=0), axis=1)
+    moved = np.flatnonzero(step > 1e-12)
+    return float(t[moved[0]]) if moved.size else math.nan
+
+
+def settled_rms(
+    t: NDArray[np.float64], error: NDArray[np.float64], after: float = -math.inf
+) -> tuple[float, float, float]:
     """RMS and largest tracking error after the transient, and when the transient ended.
 
-    The transient ends at the first tick whose error is below ``SETTLED_ERROR``.
+    The transient ends at the first tick at or after ``after`` whose error is below
+    ``SETTLED_ERROR``.
 
     Parameters
     ----------
@@ -228,6 +254,8 @@ def settled_rms(t: NDArray[np.float64], error: NDArray[np.float64]) -> tuple[flo
         Tick times, s.
     error : ndarray, shape (n,)
         Distance from the body to the moving target, m.
+    after : float
+        Time before which the transient has not ended (e.g. a take-off's end), s.
 
     Returns
     -------
@@ -235,7 +263,7 @@ def settled_rms(t: NDArray[np.float64], error: NDArray[np.float64]) -> tuple[flo
         RMS (m) and maximum (m) of the error from that tick on, and its time (s); all NaN when
         the error never falls below ``SETTLED_ERROR``.
     """
-    below = np.flatnonzero(error < SETTLED_ERROR)
+    below = np.flatnonzero((error < SETTLED_ERROR) & (t >= after))
     if below.size == 0:
         return math.nan, math.nan, math.nan
     tail = error[below[0] :]
@@ -290,8 +318,10 @@ def derived_metrics(result: Any) -> dict[str, Any]:
         ``mean_speed`` (m/s), ``omega_reversals_per_s``, ``v_at_cutoff_fraction``,
         ``low_omega_fraction`` (ticks with ``|ω| < OMEGA_VISIBLE``), ``omega_rate_ratio``
         (unicycle);
-        ``tracking_error_rms_settled``, ``tracking_error_max_settled`` (m), ``settled_at`` (s)
-        (a quad following a moving target); ``lyapunov_rise_max_tracking``,
+        ``tracking_error_rms_settled``, ``tracking_error_max_settled`` (m), ``settled_at`` (s),
+        ``tracking_starts_at`` (s, :func:`tracking_start`) and ``takeoff_error_max`` (m, the
+        largest error before it; NaN without a take-off) (a quad following a moving target);
+        ``lyapunov_rise_max_tracking``,
         ``lyapunov_rise_max_avoidance`` (m²) and ``lyapunov_rising_ticks_*`` (both robots);
         the quad-rotor's avoidance rises by cause and against their bound
         (:func:`avoidance_rise_analysis`).
@@ -312,10 +342,14 @@ def derived_metrics(result: Any) -> dict[str, Any]:
         out["omega_rate_ratio"] = omega_rate_ratio(command[:, 1], zeta, result.dt)
     if getattr(result, "moving", False):
         err = np.linalg.norm(result.position - result.reference, axis=1)
-        rms, worst, at = settled_rms(t, err)
+        start = tracking_start(t, result.reference)
+        rms, worst, at = settled_rms(t, err, after=start)
         out["tracking_error_rms_settled"] = rms
         out["tracking_error_max_settled"] = worst
         out["settled_at"] = at
+        out["tracking_starts_at"] = start
+        climb = t < start
+        out["takeoff_error_max"] = float(err[climb].max()) if climb.any() else math.nan
     lyap, zeta = getattr(result, "lyapunov", None), getattr(result, "zeta", None)
     goal_index = getattr(result, "goal_index", None)
     if isinstance(lyap, np.ndarray) and isinstance(zeta, np.ndarray):

@@ -27,6 +27,7 @@ from navstack.reproduce.runner import (
     SweepResult,
 )
 from navstack.world.mapfile import load_map
+from navstack.world.spec import MapSpec
 
 TABLE_COLUMNS = (
     "status",
@@ -39,6 +40,9 @@ TABLE_COLUMNS = (
     "plan_length",
     "planning_time",
     "tracking_error_rms",
+    "tracking_starts_at",
+    "settled_at",
+    "tracking_error_max_settled",
     "max_tracking_gap",
 )
 """Metrics shown in the report table when any run has them (with every metric a claim checks,
@@ -48,6 +52,15 @@ and the tick count beside a Lyapunov rise)."""
 def slug(label: str) -> str:
     """A folder name for a run label (``"rrt + shared control"`` -> ``"rrt_shared_control"``)."""
     return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_") or "run"
+
+
+def _run_map(result: ExperimentResult, run: RunOutcome) -> MapSpec:
+    """The map a run flew: the spec's ``map``, else (a quad spec without one) its scenario's."""
+    if result.spec.map is not None:
+        return load_map(result.spec.map)
+    from navstack.robots.quad.scenario import scenario
+
+    return scenario(str(run.settings.get("scenario", result.spec.name)))[0]
 
 
 def _write_run(
@@ -61,8 +74,7 @@ def _write_run(
     if isinstance(payload, MissionResult):
         from navstack.outputs import write_mission
 
-        assert spec.map is not None
-        return write_mission(folder, load_map(spec.map), payload, settings, figures=figures)
+        return write_mission(folder, _run_map(result, run), payload, settings, figures=figures)
     if spec.kind == "teleop":
         from navstack.teleop.command import write_teleop
         from navstack.teleop.keys import load_key_script

@@ -83,6 +83,7 @@ from navstack.errors import ConfigError
 from navstack.robots.checks import TOUCH, moving_obstacles
 from navstack.robots.quad.laws import CircleTarget
 from navstack.robots.quad.scenario import QUAD_PRESETS, QuadRunSpec
+from navstack.robots.quad.targets import TakeoffCircle
 from navstack.world.fcl_world import signed_distance
 from navstack.world.shapes import Box, Obstacle, Sphere
 from navstack.world.spec import MapSpec
@@ -207,8 +208,10 @@ def check_quad(
             f" > {m.alpha_max:.4g} m/s² (section 5.4.1)"
         )
     acc = np.zeros(3)
-    if isinstance(run.target, CircleTarget):
+    if isinstance(run.target, CircleTarget | TakeoffCircle):
         acc[:2] = run.target.max_acceleration
+    if isinstance(run.target, TakeoffCircle):
+        acc[2] = run.target.climb_peak_acceleration
     for i, axis in enumerate("xyz"):
         if u_max[i] <= 2 * (acc[i] + alpha[i]):
             out.append(

@@ -47,6 +47,7 @@ from navstack.robots.quad.shared import (
     QuadSharedController,
     QuadSwitchConfig,
 )
+from navstack.robots.quad.targets import TakeoffCircle
 from navstack.robots.quad.translational import (
     DisturbanceKind,
     InputDisturbance,
@@ -141,8 +142,9 @@ class QuadRunSpec:
         m. With the unit-gain law a disturbance *held* at its bound leaves a steady-state
         error ``|ε_i| = α_i`` (the UUB bound): runs with ``disturbance="constant"`` need a
         tolerance above ``||α||`` (0.15 m for thesis_sim, 0.245 m for the Q-Drone).
-    target : CircleTarget or None
-        A moving target to follow instead of the map's static goal.
+    target : CircleTarget or TakeoffCircle or None
+        A moving target to follow instead of the map's static goal (a take-off climb first:
+        :class:`~navstack.robots.quad.targets.TakeoffCircle`).
     latency : float or None
         Entry-test latency, s; None: 0 for the translational plant, the preset's
         ``rigid_latency`` for the rigid body (replaces ``switch.latency``).
@@ -169,7 +171,7 @@ class QuadRunSpec:
     sense: SenseMode = "flown"
     switch: QuadSwitchConfig = field(default_factory=QuadSwitchConfig)
     goal_tolerance: float = 0.15
-    target: CircleTarget | None = None
+    target: CircleTarget | TakeoffCircle | None = None
     latency: float | None = None
     faults: FaultConfig = field(default_factory=FaultConfig)
     layer: str = "shared"
@@ -235,6 +237,11 @@ class QuadScenario:
 
 QUAD_SCENARIOS: Registry[QuadScenario] = Registry("quad scenario")
 
+FIG6_6_GROUND = 0.0695
+"""Fig 6.6's take-off height: the Q-Drone's body centre on the ground, half its 0.139 m, m."""
+FIG6_6_CLIMB = 2.5
+"""Fig 6.6's take-off climb, s (the thesis gives none; see ``fig6_6_takeoff``)."""
+
 
 @QUAD_SCENARIOS.register("fig6_1")
 def _fig6_1() -> QuadScenario:
@@ -268,6 +275,29 @@ def _fig6_6() -> QuadScenario:
             target=CircleTarget(center=(0.0, 0.0, 0.5), radius=1.0, omega=0.4),
         ),
         description="Fig 6.6: follow a target on a circle past a small sphere, rigid body",
+    )
+
+
+@QUAD_SCENARIOS.register("fig6_6_takeoff")
+def _fig6_6_takeoff() -> QuadScenario:
+    # section 6.2 flies the circle "after take-off": start on the ground (the body centre at
+    # half the Q-Drone's height, 0.139 m / 2), a 2.5 s minimum-jerk climb to 0.5 m (peak
+    # 0.36 m/s <= v_z,max 0.5, peak 0.44 m/s^2: u_z,max 1.5 > 2 (0.44 + alpha_z 0.2)), then
+    # the same circle and sphere as fig6_6 for the same 32 s
+    return QuadScenario(
+        name="fig6_6_takeoff",
+        map_file="fig6_6_takeoff.yaml",
+        run=QuadRunSpec(
+            preset="qdrone",
+            plant="rigid",
+            duration=FIG6_6_CLIMB + 32.0,
+            target=TakeoffCircle(
+                circle=CircleTarget(center=(0.0, 0.0, 0.5), radius=1.0, omega=0.4),
+                ground=FIG6_6_GROUND,
+                climb=FIG6_6_CLIMB,
+            ),
+        ),
+        description="Fig 6.6 from a take-off: climb from the ground, then follow the circle",
     )
 
 

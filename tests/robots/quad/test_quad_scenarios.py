@@ -55,7 +55,7 @@ def test_presets_hold_the_thesis_parameters() -> None:
 
 
 def test_scenario_maps_match_the_thesis() -> None:
-    assert QUAD_SCENARIOS.names() == ["fig6_1", "fig6_3", "fig6_6", "fig6_7"]
+    assert QUAD_SCENARIOS.names() == ["fig6_1", "fig6_3", "fig6_6", "fig6_6_takeoff", "fig6_7"]
     spec, run = scenario("fig6_1")
     assert spec.start == (0.0, 0.0, 0.0) and spec.goal == (17.0, 20.0, 10.0)
     assert spec.robot_radius == 0.2 and run.preset == "thesis_sim"
