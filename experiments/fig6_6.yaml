@@ -5,7 +5,7 @@ notes: >
   Section 6.2 flies the circle "after take-off": the main runs (scenario fig6_6_takeoff, map
   maps/fig6_6_takeoff.yaml) start on the ground below the circle's start (the body centre at
   half the Q-Drone's 0.139 m height), the target climbs to 0.5 m in 2.5 s (minimum jerk, peak
-  0.36 m/s and 0.44 m/s^2) and then moves on the circle of radius 1 m at 0.4 rad/s for 32 s; a
+  0.32 m/s and 0.40 m/s^2) and then moves on the circle of radius 1 m at 0.4 rad/s for 32 s; a
   sphere of radius 0.1 at (0, 1, 0.5) sits on it. u_max = (1, 1, 1.5), v_max = (0.4, 0.4, 0.5),
   alpha = (0.1, 0.1, 0.2) m/s^2, r = 0.25 m. The rigid body (4.7)-(4.13) with its inner loop
   flies the shared controller's desired state (Fig 6.5). The "at height" runs are the earlier

@@ -277,14 +277,15 @@ def obstacles_met(
     r: float,
     band: float = MET_BAND,
 ) -> int:
-    """How many static circles the robot came within ``r + band`` of (surface to centre).
+    """How many static circles (spheres) the robot came within ``r + band`` of (surface to
+    centre).
 
     Parameters
     ----------
-    positions : ndarray, shape (n, 2)
-        Robot centre per tick, m.
-    centers : ndarray, shape (k, 2)
-        Circle centres, m.
+    positions : ndarray, shape (n, >= d)
+        Robot centre per tick, m (its first d coordinates are compared).
+    centers : ndarray, shape (k, d)
+        Circle (d = 2) or sphere (d = 3) centres, m.
     radii : ndarray, shape (k,)
         Circle radii, m.
     r : float
@@ -299,7 +300,8 @@ def obstacles_met(
     """
     if positions.size == 0 or centers.size == 0:
         return 0
-    d = np.linalg.norm(positions[:, None, :2] - centers[None, :, :], axis=2) - radii[None, :]
+    dim = centers.shape[1]
+    d = np.linalg.norm(positions[:, None, :dim] - centers[None, :, :], axis=2) - radii[None, :]
     return int(np.count_nonzero(d.min(axis=0) <= r + band))
 
 

@@ -112,3 +112,41 @@ def test_the_report_tabulates_the_encounters_per_trial() -> None:
         "Unplanned obstacles met"
         not in build_report(summarize(without), [], db_name="x", figures=False).markdown()
     )
+
+
+def test_on_plan_spheres_sit_on_a_3d_plan_off_its_line_in_every_direction() -> None:
+    spec = load_map(ROOT / "maps" / "fig6_3.yaml")
+    static = World.from_map(spec, include_unplanned=False)
+    path = np.array([spec.start, [0.0, -10.0, 8.0], list(spec.goal)])
+    cfg = _cfg(count=6, radius=0.4, offset={"uniform": [-0.5, 0.5]}, gap=0.6)
+    placed = place_on_plan(cfg, spec, static, path, np.random.default_rng(5))  # type: ignore[arg-type]
+    assert len(placed) == 6 and all(len(p["center"]) == 3 for p in placed)
+    seg = [(path[i], path[i + 1]) for i in range(2)]
+    offsets = []
+    for p in placed:
+        c = np.asarray(p["center"])
+        d = min(_to_segment(c, a, b) for a, b in seg)
+        assert d <= 0.5 + 1e-9 and d < p["radius"] + spec.robot_radius
+        assert static.is_valid(tuple(c), p["radius"] + 0.6)
+        a, b = min(seg, key=lambda ab: _to_segment(c, *ab))
+        u = (b - a) / np.linalg.norm(b - a)
+        off = (c - a) - np.dot(c - a, u) * u  # the offset is normal to the segment
+        offsets.append(off / max(np.linalg.norm(off), 1e-12))
+    # directions about the line are drawn, not all in one plane (z components of both signs)
+    zs = np.array(offsets)[:, 2]
+    assert zs.min() < -0.1 and zs.max() > 0.1
+    again = place_on_plan(cfg, spec, static, path, np.random.default_rng(5))  # type: ignore[arg-type]
+    assert again == placed
+
+
+def test_a_quad_stress_trial_flies_the_plan_its_spheres_sit_on() -> None:
+    spec = load_spec(ROOT / "experiments" / "montecarlo" / "quad_field_stress.yaml")
+    cell = spec.cells[0]
+    kind = get_kind("quad_mission")
+    seeds = trial_seeds(spec.master_seed, 1)
+    realised = kind.sample(cell.params, cell.context, seeds.sample_rng())
+    assert len(realised["unplanned"]) == 3 and isinstance(realised["plan_seed"], int)
+    assert kind.assumptions(realised) == ""  # 2r apart, alpha-bounded: within the claim
+    metrics = kind.run(realised, cell.context, seeds)
+    assert metrics["unplanned_count"] == 3 and metrics["unplanned_met"] >= 2
+    assert metrics["switches"] >= 2 and metrics["min_clearance_minus_r"] >= -0.001

@@ -256,6 +256,17 @@ def _check_on_plan(
     return out
 
 
+def _normal_3d(u: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """A unit vector normal to the unit vector ``u`` (shape (3,)), at an angle drawn uniformly
+    about it."""
+    helper = np.array([0.0, 0.0, 1.0]) if abs(u[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    a = np.cross(u, helper)
+    a /= np.linalg.norm(a)
+    b = np.cross(u, a)
+    phi = float(rng.uniform(0.0, 2.0 * math.pi))
+    return np.asarray(math.cos(phi) * a + math.sin(phi) * b, dtype=np.float64)
+
+
 def place_on_plan(
     cfg: Mapping[str, Any],
     spec: MapSpec,
@@ -263,13 +274,15 @@ def place_on_plan(
     path: np.ndarray,
     rng: np.random.Generator,
 ) -> list[dict[str, Any]]:
-    """Circles placed on a plan, so the robot following it must meet them.
+    """Circles (2-D) or spheres (3-D) placed on a plan, so the robot following it must meet them.
 
-    Each circle's centre is drawn at a uniform arc length along ``path`` and moved ``offset``
-    m (a draw of ``cfg["offset"]``, signed, to the left of the direction of travel) along the
-    segment's normal; it must stay ``gap`` m clear of the static obstacles and of the circles
-    placed before it, and more than ``r + margin`` from the plan's two ends (start and goal).
-    With ``|offset| < radius + r`` the plan's line crosses the circle's avoidance region.
+    Each centre is drawn at a uniform arc length along ``path`` and moved ``offset`` m (a
+    draw of ``cfg["offset"]``, signed) off the plan's line: in 2-D to the left of the
+    direction of travel, along the segment's normal; in 3-D along a unit vector normal to the
+    segment at an angle drawn uniformly about it (one extra draw, after the offset). It must
+    stay ``gap`` m clear of the static obstacles and of the ones placed before it, and more
+    than ``r + margin`` from the plan's two ends (start and goal). With
+    ``|offset| < radius + r`` the plan's line crosses the obstacle's avoidance region.
 
     Parameters
     ----------
@@ -279,22 +292,23 @@ def place_on_plan(
         The trial's map (its robot radius r).
     static : World
         The static obstacles.
-    path : ndarray, shape (m, 2)
-        The plan's waypoints, m (m >= 2).
+    path : ndarray, shape (m, 2) or (m, 3)
+        The plan's waypoints, m (m >= 2), in the map's dimension.
     rng : numpy.random.Generator
         The trial's sample generator.
 
     Returns
     -------
     list of dict
-        ``{"id": "on-plan-k", "center": [x, y], "radius": rad}`` per circle.
+        ``{"id": "on-plan-k", "center": [x, y(, z)], "radius": rad}`` per obstacle.
 
     Raises
     ------
     ValueError
         When a circle cannot be placed in ``attempts`` draws, or the plan is a point.
     """
-    pts = np.asarray(path, dtype=float)[:, :2]
+    dim = 3 if spec.dim == 3 else 2
+    pts = np.asarray(path, dtype=float)[:, :dim]
     seg = np.diff(pts, axis=0)
     lengths = np.linalg.norm(seg, axis=1)
     cum = np.concatenate([[0.0], np.cumsum(lengths)])
@@ -314,8 +328,9 @@ def place_on_plan(
             if lengths[i] <= 0.0:
                 continue
             u = seg[i] / lengths[i]
-            c = pts[i] + (s - cum[i]) * u + offset * np.array([-u[1], u[0]])
-            cc = (float(c[0]), float(c[1]))
+            normal = np.array([-u[1], u[0]]) if dim == 2 else _normal_3d(u, rng)
+            c = pts[i] + (s - cum[i]) * u + offset * normal
+            cc = tuple(float(x) for x in c)
             if (
                 math.dist(cc, start) > rad + r + margin
                 and math.dist(cc, goal) > rad + r + margin

@@ -15,8 +15,12 @@ The avoidance layer is the combination's (the spec's ``layers:``, names in
 :data:`navstack.robots.quad.scenario.QUAD_LAYERS`; default the chapter-5 shared controller).
 
 Varies per trial: the disturbance realisation within α (simulation seed), OMPL's seed, and the
-unplanned spheres (the map's, none, or placed at random: inside the bounds, clear of the static
-obstacles and of each other, and more than ``r + margin`` from the start and the goal).
+unplanned spheres (the map's, none, placed at random: inside the bounds, clear of the static
+obstacles and of each other, and more than ``r + margin`` from the start and the goal, or
+``placement: on_plan``: on the trial's own plan, made with a seed drawn for the trial and then
+flown, at most ``offset`` off its line, so the robot meets them). Trials with static unplanned
+spheres record ``unplanned_met`` (the spheres the robot came within r + 0.5 m of) and
+``unplanned_count``.
 """
 
 from __future__ import annotations
@@ -39,13 +43,15 @@ from navstack.experiments.kinds.base import (
     map_fingerprint,
     moving_count,
     moving_reason,
+    place_on_plan,
     place_unplanned,
     placed_motion,
     planner_fingerprint,
 )
 from navstack.experiments.params import Where
 from navstack.experiments.seeding import TrialSeeds
-from navstack.planning import PlannerConfig, load_preset
+from navstack.mission import plan_map
+from navstack.planning import PlannerConfig, PlanStatus, load_preset
 from navstack.registry import unknown_name_message
 from navstack.robots.quad.assumptions import QuadAssumptions
 from navstack.robots.quad.laws import QuadAvoidanceConfig
@@ -66,13 +72,18 @@ _PARAMS: dict[str, str] = {
     "preset": "limits preset, thesis_sim or qdrone (default: the scenario's)",
     "disturbance": "uniform, constant or none: how δ is drawn within α (default uniform)",
     "duration": "time limit, s (default: the scenario's)",
+    "goal_tolerance": "goal tolerance, m (default the run's, 0.15; a disturbance held at alpha "
+    "leaves a steady-state error |eps_i| = alpha_i, so such runs need more than ||alpha||)",
     "follow": "path (a target moving along the plan, default) or waypoints (the thesis's)",
     "replan": "replan over the static map and sensed obstacles when blocked (default true)",
     "acceptance_radius": "waypoint acceptance radius, m (default 1; follow: waypoints)",
-    "unplanned": "map, none, or {placement: random, count, radius, margin, gap, speed, heading}",
+    "unplanned": "map, none, {placement: random, count, radius, margin, gap, speed, heading} "
+    "or {placement: on_plan, count, radius, offset, margin, gap}",
     "faults": "injected faults: {name: value} or {choice: [{...}, ...]} (default none)",
     "slide": "slide along a wide obstacle and keep inside the bounds, beyond the thesis "
     "(default true; false: the thesis's avoidance)",
+    "avoidance": "the avoidance command: shared (default, every near obstacle's margin held) "
+    "or thesis ((5.9) alone: braking away from the worst point p_n)",
 }
 
 
@@ -100,7 +111,9 @@ def _check(params: Mapping[str, Any], where: Where) -> dict[str, Any]:
         )
     check_following(out, where)
     P.flag(out["slide"], where.key("slide"))
-    for key in ("duration", "acceptance_radius"):
+    if "avoidance" in out and out["avoidance"] not in ("shared", "thesis"):
+        where.key("avoidance").fail(f"expected shared or thesis, got {out['avoidance']!r}")
+    for key in ("duration", "acceptance_radius", "goal_tolerance"):
         if key in out:
             v = P.number(out[key], where.key(key))
             if v <= 0:
@@ -141,14 +154,18 @@ def _prepare(
     if law != QUAD_LAW:
         where.key("laws").fail(f"the quad-rotor has one law, {QUAD_LAW!r}; got {law!r}")
     run = QUAD_SCENARIOS.get(spec.name)().run if spec.name in QUAD_SCENARIOS else QuadRunSpec()
-    changes = {k: params[k] for k in ("plant", "preset", "duration") if k in params}
+    keys = ("plant", "preset", "duration", "goal_tolerance")
+    changes = {k: params[k] for k in keys if k in params}
     layer = str(params.get("layer", "shared"))
     if layer not in QUAD_LAYERS:
         where.key("layers").fail(
             unknown_name_message("quad avoidance layer", layer, QUAD_LAYERS.names())
         )
     run = replace(run, disturbance=params["disturbance"], layer=layer, **changes)
-    run = replace(run, avoidance=replace(run.avoidance, slide=bool(params["slide"])))
+    avoidance = replace(run.avoidance, slide=bool(params["slide"]))
+    if "avoidance" in params:
+        avoidance = replace(avoidance, kind=params["avoidance"])
+    run = replace(run, avoidance=avoidance)
     config: PlannerConfig | None = None
     if planner != NO_PLANNER:
         if run.target is not None:
@@ -196,14 +213,32 @@ def _sample(
         return out
     spec = context.map
     static = World.from_map(spec, include_unplanned=False)
-    # the unicycle kind's placement works in any dimension (spheres here, circles there)
-    placed = place_unplanned(u, spec, static, spec.start, spec.goal, rng)
+    if u.get("placement") == "on_plan":
+        placed, out["plan_seed"] = _on_plan(u, context, static, rng)
+    else:
+        # the unicycle kind's placement works in any dimension (spheres here, circles there)
+        placed = place_unplanned(u, spec, static, spec.start, spec.goal, rng)
     out["unplanned"] = placed
     out["min_gap"] = _min_gap(static, placed)
     out["robot_radius"] = spec.robot_radius
     out.update(moving_count(placed, spec))
     out.update(realised_faults(params, rng))  # drawn last: the other draws stay the same
     return out
+
+
+def _on_plan(
+    cfg: Mapping[str, Any], context: QuadContext, static: World, rng: np.random.Generator
+) -> tuple[list[dict[str, Any]], int]:
+    """Spheres on the trial's own plan: planned here over the static map with a seed drawn
+    from the sample generator (the run plans with it, so it flies the same plan), placed by
+    :func:`~navstack.experiments.kinds.base.place_on_plan`; returns them and the seed."""
+    if context.planner is None:
+        raise ValueError("unplanned placement on_plan needs a planner (not 'none')")
+    plan_seed = int(rng.integers(0, 2**31 - 1))
+    plan = plan_map(context.map, context.planner, seed=plan_seed)
+    if plan.status is not PlanStatus.EXACT or plan.path is None:
+        raise ValueError(f"no exact plan to place obstacles on (plan status {plan.status.value})")
+    return place_on_plan(cfg, context.map, static, np.asarray(plan.path), rng), plan_seed
 
 
 def _min_gap(static: World, placed: list[dict[str, Any]]) -> float:
@@ -240,17 +275,32 @@ def _run(realised: Mapping[str, Any], context: QuadContext, seeds: TrialSeeds) -
         replace(context.run, seed=seeds.sim, faults=faults),
         context.planner,
         use_planner=context.planner is not None,
-        planner_seed=seeds.planner,
+        # an on_plan placement planned with its own seed: fly that plan
+        planner_seed=int(realised.get("plan_seed", seeds.planner)),
         sequencer=SequencerConfig(
             follow=realised.get("follow", "waypoints"),
             acceptance_radius=float(realised["acceptance_radius"]),
         ),
         replan=ReplanConfig(enabled=bool(realised.get("replan", False))),
     )
-    metrics = {**mission.metrics(), "layer": context.run.layer}
+    metrics = {**mission.metrics(), "layer": context.run.layer, **_met(spec, mission)}
     return {
         k: v for k, v in metrics.items() if isinstance(v, int | float | str | bool) or v is None
     }
+
+
+def _met(spec: MapSpec, mission: Any) -> dict[str, int]:
+    """``unplanned_met`` and ``unplanned_count`` for static unplanned spheres (see
+    :func:`~navstack.reproduce.derived.obstacles_met`); empty without them or a run."""
+    from navstack.reproduce.derived import obstacles_met
+
+    spheres = [o for o in spec.unplanned if isinstance(o, Sphere)]
+    if not spheres or mission.sim is None or spec.motion:
+        return {}
+    centers = np.array([o.center for o in spheres], dtype=float)
+    radii = np.array([o.radius for o in spheres], dtype=float)
+    met = obstacles_met(mission.sim.position, centers, radii, spec.robot_radius)
+    return {"unplanned_met": met, "unplanned_count": len(spheres)}
 
 
 def _assumptions(realised: Mapping[str, Any]) -> str:

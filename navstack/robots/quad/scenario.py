@@ -282,7 +282,7 @@ def _fig6_6() -> QuadScenario:
 def _fig6_6_takeoff() -> QuadScenario:
     # section 6.2 flies the circle "after take-off": start on the ground (the body centre at
     # half the Q-Drone's height, 0.139 m / 2), a 2.5 s minimum-jerk climb to 0.5 m (peak
-    # 0.36 m/s <= v_z,max 0.5, peak 0.44 m/s^2: u_z,max 1.5 > 2 (0.44 + alpha_z 0.2)), then
+    # 0.32 m/s <= v_z,max 0.5, peak 0.40 m/s^2: u_z,max 1.5 > 2 (0.40 + alpha_z 0.2)), then
     # the same circle and sphere as fig6_6 for the same 32 s
     return QuadScenario(
         name="fig6_6_takeoff",
