@@ -282,13 +282,21 @@ _NUMBER = re.compile(r"[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 
 
 def merge_reasons(reasons: Sequence[str]) -> str:
-    """One text for several reasons that differ only in their numbers, with each varying
-    number shown as its range: ``disturbance bound 0.031–0.06 > δ̄ = 0.03``."""
+    """One text for several reasons: those that differ only in their numbers become one, with
+    each varying number shown as its range (``disturbance bound 0.031–0.06 > δ̄ = 0.03``); up
+    to three such kinds are joined with "or", more are cut to the first and a count."""
     if not reasons:
         return "outside"
-    templates = {_NUMBER.sub("#", r) for r in reasons}
-    if len(templates) > 1:
+    kinds: dict[str, list[str]] = {}
+    for r in reasons:
+        kinds.setdefault(_NUMBER.sub("#", r), []).append(r)
+    if len(kinds) > 3:
         return f"{reasons[0]} (+{len(reasons) - 1} other reason(s))"
+    return " or ".join(_merge_numbers(group) for group in kinds.values())
+
+
+def _merge_numbers(reasons: Sequence[str]) -> str:
+    """Reasons of one template, each varying number as its range."""
     numbers = [[float(x) for x in _NUMBER.findall(r)] for r in reasons]
     parts = iter(
         f"{min(col):.3g}" if min(col) == max(col) else f"{min(col):.3g}–{max(col):.3g}"

@@ -126,7 +126,8 @@ def test_outside_reasons_merge_into_ranges() -> None:
     reasons = ["disturbance bound 0.05 > δ̄ = 0.03", "disturbance bound 0.0412 > δ̄ = 0.03"]
     assert merge_reasons(reasons) == "disturbance bound 0.0412–0.05 > δ̄ = 0.03"
     assert merge_reasons(reasons[:1]) == "disturbance bound 0.05 > δ̄ = 0.03"
-    assert merge_reasons(["a 1", "b 2"]) == "a 1 (+1 other reason(s))"
+    assert merge_reasons(["a 1", "b 2", "a 3"]) == "a 1–3 or b 2"
+    assert merge_reasons(["a 1", "b 2", "c 3", "d 4"]) == "a 1 (+3 other reason(s))"
 
 
 def test_two_versions_of_a_spec_are_not_mixed() -> None:
