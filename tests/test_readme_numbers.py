@@ -102,6 +102,16 @@ def upper(text: str) -> str:
     return f"{m.group(1)} %"
 
 
+def mm2(text: str) -> str:
+    """A clearance cell in m as the README writes it in mm with two decimals: ``−0.13 mm``."""
+    return f"{1000 * number(text):+.2f} mm".replace("-", "−")
+
+
+def last(text: str) -> str:
+    """The last of ``0 / 1 / 3 / 34``: the trials that met three or more."""
+    return text.split(" / ")[-1]
+
+
 @dataclass(frozen=True)
 class Check:
     """A README fragment ``quote.format(write(cells))``, the cells of ``column`` in the rows
@@ -161,6 +171,15 @@ BT_ROW = ({"spec": "bug_trap_1000"},)
 STRESS = "bug_trap_stress/report.md"
 STRESS_IN = ({"spec": "bug_trap_stress", "assumptions": "within"},)
 STRESS_OUT = ({"spec": "bug_trap_stress", "assumptions": "⚠ OUTSIDE:"},)
+QFS = "quad_field_stress/report.md"
+QFS_IN = ({"spec": "quad_field_stress", "assumptions": "within"},)
+QFS_MET = ({"group": "fig6_7 / chapter5 / rrt"},)
+MET = "trials meeting 0 / 1 / 2 / ≥ 3"
+LAWS = "bug_trap_laws/report.md"
+LAWS_IN = (
+    {"spec": "bug_trap_laws", "planner": "rrt", "assumptions": "within"},
+    {"spec": "bug_trap_laws", "planner": "none", "assumptions": "within"},
+)
 QUAD_CELLS = (
     ("compare_quad", "fig6_3"),
     ("compare_quad", "fig6_7"),
@@ -499,6 +518,54 @@ CHECKS = (
         one(same),
     ),
     Check(MC_README, "0.75: 1 of 42 ({})", FQ, fault("accel", size="0.75"), FWORST, one(mm)),
+    # the stress studies and bug_trap_laws re-run
+    Check(README, "**0 violations in {} trials** (Wilson", QFS, QFS_MET, "trials", one(same)),
+    Check(README, "{} of the 38 trials that ran met all three", QFS, QFS_MET, MET, one(last)),
+    Check(README, "(Wilson 95 % upper bound {}; worst", QFS, QFS_MET, "trials", one(none_of)),
+    Check(README, "; worst {}, inside the 1 mm", QFS, QFS_IN, WORST, one(mm2)),
+    Check(
+        MC_README,
+        "**0 violations in 38 trials** (Wilson 95 % upper bound {})",
+        QFS,
+        QFS_MET,
+        "trials",
+        one(none_of),
+    ),
+    Check(
+        MC_README,
+        "worst min clearance − r {} (trial 4:",
+        QFS,
+        QFS_IN,
+        WORST,
+        one(lambda c: f"{number(c):+.5f} m".replace("-", "−")),
+    ),
+    Check(
+        MC_README,
+        "each tick within ±α_i: {} of 21 at the goal",
+        QFS,
+        fault("none"),
+        SUCCESS,
+        one(lambda c: str(round(number(c) * 21 / 100))),
+    ),
+    Check(
+        MC_README,
+        "**0 violations in {} trials** (Wilson 95 % upper bound 3.9 %)",
+        LAWS,
+        LAWS_IN,
+        "trials",
+        lambda cells: str(sum(int(c) for c in cells)),
+    ),
+    Check(
+        MC_README,
+        "upper bound 3.9 %), worst {}; with RRT",
+        LAWS,
+        LAWS_IN,
+        WORST,
+        lambda cells: f"{min(map(number, cells)):+.4f} m",
+    ),
+    Check(
+        MC_README, "with RRT all 42 reached the goal ({}),", LAWS, LAWS_IN[:1], SUCCESS, one(same)
+    ),
 )
 
 
