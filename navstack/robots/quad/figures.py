@@ -474,7 +474,7 @@ def quad_position_figure(
             )
             ax.plot(res.t, res.reference[:, k], "--", color=_COLORS[k], linewidth=0.8)
         ax.set_ylabel("position (m)")
-        what = "; band: obstacle slice at the robot's position, dotted: its avoidance region"
+        what = "; band: obstacle slice at the robot's position, dotted: a sphere's avoidance region"
         ax.set_title(
             f"{_head(label, map_name)}: position (dashed: reference; shaded: ζ = 1"
             f"{what if spec is not None else ''})",
