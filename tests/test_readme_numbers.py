@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pytest
 
+from navstack.experiments.report import _pct
 from navstack.experiments.stats import wilson_interval
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -91,8 +92,9 @@ def percent(text: str) -> str:
 
 
 def none_of(trials: str) -> str:
-    """The Wilson 95 % upper bound of 0 violations in ``trials``, ``14.9 %``."""
-    return f"{100 * wilson_interval(0, int(trials))[1]:.1f} %"
+    """The Wilson 95 % upper bound of 0 violations in ``trials`` as the reports write it,
+    ``14.9 %``, ``0.99 %``."""
+    return f"{_pct(wilson_interval(0, int(trials))[1])} %"
 
 
 def upper(text: str) -> str:
@@ -169,6 +171,8 @@ FWORST = "worst min clearance − r (m)"
 TICK = "compute per tick (µs)"
 BT_ROW = ({"spec": "bug_trap_1000"},)
 STRESS = "bug_trap_stress/report.md"
+HA_BT = "held_alpha_bug_trap/report.md"
+HA_F = "held_alpha_field/report.md"
 STRESS_IN = ({"spec": "bug_trap_stress", "assumptions": "within"},)
 STRESS_OUT = ({"spec": "bug_trap_stress", "assumptions": "⚠ OUTSIDE:"},)
 QFS = "quad_field_stress/report.md"
@@ -204,7 +208,7 @@ CHECKS = (
     # the stress study
     Check(
         README,
-        "all {} trials within the assumptions met all four",
+        "383 of the {} trials within the assumptions met",
         STRESS,
         STRESS_IN,
         "trials",
@@ -212,7 +216,7 @@ CHECKS = (
     ),
     Check(
         README,
-        "met all four and switched {} times at the median",
+        "all four and switched {} times at the median",
         STRESS,
         STRESS_IN,
         "switches, median [IQR]",
@@ -226,19 +230,52 @@ CHECKS = (
         "trials",
         one(none_of),
     ),
-    Check(README, "α = 0.3, {} of 18 entered", STRESS, STRESS_OUT, "violations", one(same)),
+    Check(README, "δ̄ = 0.03,\n{} of 216 entered", STRESS, STRESS_OUT, "violations", one(same)),
+    # held at the controller's alpha with the guard told alpha
     Check(
         README,
-        "(worst {}) and none reached",
+        "0 violations in {} trials held at ±0.3",
+        HA_BT,
+        ({"fault": "disturbance_hold"},),
+        "trials",
+        one(same),
+    ),
+    Check(
+        README,
+        "and 32 drawn per tick, worst {})",
+        HA_BT,
+        ({"fault": "disturbance_hold"},),
+        FWORST,
+        one(lambda c: f"{number(c):+.4f} m"),
+    ),
+    Check(
+        README,
+        "0 violations in {} trials on\nthe obstacle field",
+        HA_F,
+        ({"combination": "obstacle_field / saturation / none"},),
+        "trials",
+        one(same),
+    ),
+    Check(
+        README,
+        "The sensor-noise law realises its δ_2 as a sideways slip of 0.3 m/s,\nwhich a forward-speed guard cannot counter abeam: {} of 150",
+        HA_F,
+        ({"combination": "obstacle_field / sensor_noise / none"},),
+        "violations",
+        one(same),
+    ),
+    Check(
+        README,
+        "(worst {}) and 1 reached",
         STRESS,
         STRESS_OUT,
         WORST,
         one(lambda c: f"{number(c):+.4f} m".replace("-", "−")),
     ),
-    Check(MC_README, "**0 violations in {} trials**", STRESS, STRESS_IN, "trials", one(same)),
+    Check(MC_README, "**0 violations in\n  {} trials**", STRESS, STRESS_IN, "trials", one(same)),
     Check(
         MC_README,
-        "7 of 18 entered the avoidance region ({},",
+        "105 of 216 entered the avoidance region ({},",
         STRESS,
         ({"fault": "disturbance=10,"},),
         RATE,
@@ -246,7 +283,7 @@ CHECKS = (
     ),
     Check(
         MC_README,
-        "worst min clearance − r {}, all 22",
+        "worst min clearance − r {}, 383 at the",
         STRESS,
         STRESS_IN,
         WORST,
@@ -409,9 +446,9 @@ CHECKS = (
     ),
     Check(README, "0 of 50, upper bound {},", HELD_U, fault("disturbance_hold"), RATE, one(upper)),
     Check(
-        README, "own α: {} of 75 trials", HELD_U, fault("disturbance=10,"), "violations", one(same)
+        README, "the guard is told δ̄: {} of 75 trials", HELD_U, fault("disturbance=10,"), "violations", one(same)
     ),
-    Check(README, "own α: 1 of {} trials (", HELD_U, fault("disturbance=10,"), "trials", one(same)),
+    Check(README, "the guard is told δ̄: 1 of {} trials (", HELD_U, fault("disturbance=10,"), "trials", one(same)),
     Check(README, "of 75 trials ({},", HELD_U, fault("disturbance=10,"), RATE, one(same)),
     Check(
         README, "[0.2, 7.2], {}) on the obstacle", HELD_U, fault("disturbance=10,"), FWORST, one(mm)
@@ -470,7 +507,7 @@ CHECKS = (
     # the Monte Carlo README
     Check(
         MC_README,
-        "40 ticks 15.8 % [8.5, 27.4] ({},",
+        "40 ticks 10.5 % [4.9, 21.1] ({},",
         HOLD_U,
         fault("dropout=40,"),
         FWORST,
