@@ -258,7 +258,8 @@ CHECKS = (
     ),
     Check(
         README,
-        "The sensor-noise law realises its δ_2 as a sideways slip of 0.3 m/s,\nwhich a forward-speed guard cannot counter abeam: {} of 150",
+        "The sensor-noise law realises its δ_2 as a sideways slip of 0.3 m/s,\n"
+        "which a forward-speed guard cannot counter abeam: {} of 150",
         HA_F,
         ({"combination": "obstacle_field / sensor_noise / none"},),
         "violations",
@@ -446,9 +447,21 @@ CHECKS = (
     ),
     Check(README, "0 of 50, upper bound {},", HELD_U, fault("disturbance_hold"), RATE, one(upper)),
     Check(
-        README, "the guard is told δ̄: {} of 75 trials", HELD_U, fault("disturbance=10,"), "violations", one(same)
+        README,
+        "the guard is told δ̄: {} of 75 trials",
+        HELD_U,
+        fault("disturbance=10,"),
+        "violations",
+        one(same),
     ),
-    Check(README, "the guard is told δ̄: 1 of {} trials (", HELD_U, fault("disturbance=10,"), "trials", one(same)),
+    Check(
+        README,
+        "the guard is told δ̄: 1 of {} trials (",
+        HELD_U,
+        fault("disturbance=10,"),
+        "trials",
+        one(same),
+    ),
     Check(README, "of 75 trials ({},", HELD_U, fault("disturbance=10,"), RATE, one(same)),
     Check(
         README, "[0.2, 7.2], {}) on the obstacle", HELD_U, fault("disturbance=10,"), FWORST, one(mm)

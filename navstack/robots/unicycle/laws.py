@@ -247,8 +247,9 @@ def ultimate_radius(law: TrackingLaw, forward_bound: float) -> float:
     """The goal distance at which a forward push held at its bound balances the law, m.
 
     The laws are ultimately bounded, not asymptotically stable, under a disturbance (the
-    thesis's GUUB results after (2.21) and (2.27): V̇ < 0 only outside a ball): with a static goal (ν_d = ω_d = 0) the forward command on the goal's
-    axis, ``ν(ε_x) = law.command((ε_x, 0, 0), 0, 0)[0]``, grows from 0, and a forward
+    thesis's GUUB results after (2.21) and (2.27): V̇ < 0 only outside a ball): with a
+    static goal (ν_d = ω_d = 0) the forward command on the goal's axis,
+    ``ν(ε_x) = law.command((ε_x, 0, 0), 0, 0)[0]``, grows from 0, and a forward
     disturbance held at ``forward_bound`` stops the robot where ``ν(ε_x) = forward_bound``:
     short of the goal by that ``ε_x``. For the thesis's gains this is 3.6 mm at δ̄ = 0.03
     and 0.168 m at 0.3 for (2.25), 9.1 mm and 0.091 m for (2.19).
