@@ -175,6 +175,11 @@ HA_BT = "held_alpha_bug_trap/report.md"
 HA_F = "held_alpha_field/report.md"
 STRESS_IN = ({"spec": "bug_trap_stress", "assumptions": "within"},)
 STRESS_OUT = ({"spec": "bug_trap_stress", "assumptions": "⚠ OUTSIDE:"},)
+QTL = "quad_field_thesis_law/report.md"
+QTL_ROWS = (
+    {"spec": "quad_field_thesis_law", "planner": "none"},
+    {"spec": "quad_field_thesis_law", "planner": "rrt"},
+)
 QFS = "quad_field_stress/report.md"
 QFS_IN = ({"spec": "quad_field_stress", "assumptions": "within"},)
 QFS_MET = ({"group": "fig6_7 / chapter5 / rrt"},)
@@ -568,7 +573,31 @@ CHECKS = (
         one(same),
     ),
     Check(MC_README, "0.75: 1 of 42 ({})", FQ, fault("accel", size="0.75"), FWORST, one(mm)),
-    # the stress studies and bug_trap_laws re-run
+    # the thesis-law run, the stress studies and bug_trap_laws re-run
+    Check(
+        README,
+        "had {} violations in the 420 trials run so far",
+        QTL,
+        QTL_ROWS,
+        "violations",
+        lambda cells: str(sum(int(c) for c in cells)),
+    ),
+    Check(
+        MC_README,
+        "**{} violations in 420 trials**",
+        QTL,
+        QTL_ROWS,
+        "violations",
+        lambda cells: str(sum(int(c) for c in cells)),
+    ),
+    Check(
+        MC_README,
+        "a partial run ({} of 1,000 stored,",
+        QTL,
+        QTL_ROWS,
+        "trials",
+        lambda cells: str(sum(int(c) for c in cells)),
+    ),
     Check(README, "**0 violations in {} trials** (Wilson", QFS, QFS_MET, "trials", one(same)),
     Check(README, "{} of the 38 trials that ran met all three", QFS, QFS_MET, MET, one(last)),
     Check(README, "(Wilson 95 % upper bound {}; worst", QFS, QFS_MET, "trials", one(none_of)),
