@@ -259,8 +259,8 @@ def _check_on_plan(
 def _normal_3d(u: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     """A unit vector normal to the unit vector ``u`` (shape (3,)), at an angle drawn uniformly
     about it."""
-    helper = np.array([0.0, 0.0, 1.0]) if abs(u[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    a = np.cross(u, helper)
+    other = np.array([0.0, 0.0, 1.0]) if abs(u[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    a = np.cross(u, other)
     a /= np.linalg.norm(a)
     b = np.cross(u, a)
     phi = float(rng.uniform(0.0, 2.0 * math.pi))
