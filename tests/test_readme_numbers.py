@@ -263,8 +263,7 @@ CHECKS = (
     ),
     Check(
         README,
-        "The sensor-noise law realises its δ_2 as a sideways slip of 0.3 m/s,\n"
-        "which a forward-speed guard cannot counter abeam: {} of 150",
+        "a forward-speed guard cannot counter abeam: {} of 150",
         HA_F,
         ({"combination": "obstacle_field / sensor_noise / none"},),
         "violations",
