@@ -601,7 +601,7 @@ CHECKS = (
     # the thesis-law run, the stress studies and bug_trap_laws re-run
     Check(
         README,
-        "had {} violations in the 420 trials run so far",
+        "had {} violations in 1,000 trials, worst",
         QTL,
         QTL_ROWS,
         "violations",
@@ -609,7 +609,7 @@ CHECKS = (
     ),
     Check(
         MC_README,
-        "**{} violations in 420 trials**",
+        "**{} violations in 1,000 trials**",
         QTL,
         QTL_ROWS,
         "violations",
@@ -617,19 +617,19 @@ CHECKS = (
     ),
     Check(
         MC_README,
-        "a partial run ({} of 1,000 stored,",
+        "`avoidance: thesis` ({} trials, 448 CPU-s,",
         QTL,
         QTL_ROWS,
         "trials",
-        lambda cells: str(sum(int(c) for c in cells)),
+        lambda cells: f"{sum(int(c) for c in cells):,}",
     ),
     Check(README, "**0 violations in {} trials** (Wilson", QFS, QFS_MET, "trials", one(same)),
-    Check(README, "{} of the 38 trials that ran met all three", QFS, QFS_MET, MET, one(last)),
+    Check(README, "{} of\nthe 352 trials that ran met all three", QFS, QFS_MET, MET, one(last)),
     Check(README, "(Wilson 95 % upper bound {}; worst", QFS, QFS_MET, "trials", one(none_of)),
     Check(README, "; worst {}, inside the 1 mm", QFS, QFS_IN, WORST, one(mm2)),
     Check(
         MC_README,
-        "**0 violations in 38 trials** (Wilson 95 % upper bound {})",
+        "**0 violations in 352 trials** (Wilson\n  95 % upper bound {})",
         QFS,
         QFS_MET,
         "trials",
@@ -637,7 +637,7 @@ CHECKS = (
     ),
     Check(
         MC_README,
-        "worst min clearance − r {} (trial 4:",
+        "worst min clearance − r {} (trial 28:",
         QFS,
         QFS_IN,
         WORST,
@@ -645,11 +645,11 @@ CHECKS = (
     ),
     Check(
         MC_README,
-        "each tick within ±α_i: {} of 21 at the goal",
+        "each tick within ±α_i: {} of 168 at the goal",
         QFS,
         fault("none"),
         SUCCESS,
-        one(lambda c: str(round(number(c) * 21 / 100))),
+        one(lambda c: str(round(number(c) * 168 / 100))),
     ),
     Check(
         MC_README,

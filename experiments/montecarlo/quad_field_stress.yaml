@@ -19,14 +19,15 @@
 # room (out_of_bounds: spheres on a plan that climbs over the 1.5 m walls sit near the 2 m
 # ceiling or the side walls, and braking away from them has no bound to respect), so 4
 # trials met only one sphere before their run ended.
-# Small on purpose (~4 CPU-s a trial in the interpreted quad loop): 40 trials, --workers 1;
-# the report counts the spheres met per trial.
+# 400 trials (the first run had 40, at ~10 CPU-s a trial in the interpreted quad controller;
+# about 2 CPU-s with the compiled one); the report counts the spheres met per trial.
+# Run: navstack montecarlo experiments/montecarlo/quad_field_stress.yaml --workers 2
 name: quad_field_stress
 description: Fig 6.7's room, RRT + chapter-5 controller, 3 unplanned spheres on each trial's own plan, disturbance at its bound (per tick, held)
 kind: quad_mission
 master_seed: 1717
-trials: 40
-batch_size: 5
+trials: 400
+batch_size: 10
 scenarios: [maps/fig6_7.yaml]
 laws: [chapter5]
 planners: [rrt]
