@@ -271,9 +271,15 @@ def parse_fault_option(text: str) -> tuple[str, float | int | bool]:
         raise ConfigError(unknown_name_message("fault", name, list(FAULT_NAMES)))
     if name in _FLAGS:
         flag = value.strip().lower()
-        if flag not in ("true", "false", "1", "0"):
+        if flag in ("true", "false"):
+            return name, flag == "true"
+        try:
+            on = float(flag)
+        except ValueError:
+            on = math.nan
+        if on not in (0.0, 1.0):
             raise ConfigError(f"fault {name}: expected true or false, got {value.strip()!r}")
-        return name, flag in ("true", "1")
+        return name, on == 1.0
     try:
         number = float(value)
     except ValueError:

@@ -87,6 +87,9 @@ def test_fault_options_parse_and_name_what_is_wrong() -> None:
     assert parse_fault_option("noise=2.5") == ("noise", 2.5)
     assert parse_fault_option("disturbance_hold=true") == ("disturbance_hold", True)
     assert parse_fault_option("dropout_hold=0") == ("dropout_hold", False)
+    assert parse_fault_option("dropout_hold=1.0") == ("dropout_hold", True)
+    with pytest.raises(ConfigError, match="expected true or false, got '2'"):
+        parse_fault_option("dropout_hold=2")
     with pytest.raises(ConfigError, match="expected true or false"):
         parse_fault_option("disturbance_hold=yes please")
     with pytest.raises(ConfigError, match="did you mean 'latency'"):
