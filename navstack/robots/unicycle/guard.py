@@ -105,6 +105,28 @@ def _interval(c: float, a: float, b: float) -> tuple[bool, float, float]:
 
 
 @kernel
+def _admissible(
+    rows: NDArray[np.float64], m: int, shift: float, v_limit: float
+) -> tuple[bool, float, float]:
+    """The speeds every row admits, with each row's ``b`` raised by ``shift`` times its
+    ``max(h, 0) / dt`` (``shift = γ' - γ``: the rate relaxed to γ'; 0: as computed).
+
+    Returns (non-empty, lo, hi): ``lo, hi`` intersect ``[-v_limit, v_limit]`` with the
+    intervals of the rows that have one; non-empty only when every row has one and lo <= hi.
+    """
+    lo, hi = -v_limit, v_limit
+    feasible = True
+    for k in range(m):
+        b = rows[k, 2] + shift * rows[k, 3] if shift != 0.0 else rows[k, 2]
+        ok, ilo, ihi = _interval(rows[k, 0], rows[k, 1], b)
+        if not ok:
+            feasible = False
+            continue
+        lo, hi = max(lo, ilo), min(hi, ihi)
+    return feasible and lo <= hi, lo, hi
+
+
+@kernel
 def guard_kernel(
     v: float,
     omega: float,
@@ -168,11 +190,9 @@ def guard_kernel(
     ch, sh = math.cos(theta), math.sin(theta)
     eta = noise_bound
     a0 = (abs(omega) + angular_bound) * dt / 2.0
-    lo, hi = -v_limit, v_limit
     rows = np.empty((n, 4))  # c, a, b at γ, max(h, 0) / dt
     m = 0
     nb = 0
-    feasible = True
     for i in range(n):
         d = distances[i]
         if d <= 0.0:
@@ -190,26 +210,15 @@ def guard_kernel(
         if v * c + abs(v) * a > b:
             binding[nb] = i
             nb += 1
-        ok, ilo, ihi = _interval(c, a, b)
-        if not ok:
-            feasible = False
-            continue
-        lo, hi = max(lo, ilo), min(hi, ihi)
-    if feasible and lo <= hi:
+    ok, lo, hi = _admissible(rows, m, 0.0, v_limit)
+    if ok:
         return min(max(v, lo), hi), nb
     # empty at γ: relax the rate, doubling up to γ = 1 (any γ <= 1 keeps h >= 0; module doc)
     g = gamma
     while g < 1.0:
         g = min(1.0, 2.0 * g)
-        rlo, rhi = -v_limit, v_limit
-        ok_all = True
-        for k in range(m):
-            ok, ilo, ihi = _interval(rows[k, 0], rows[k, 1], rows[k, 2] + (g - gamma) * rows[k, 3])
-            if not ok:
-                ok_all = False
-                break
-            rlo, rhi = max(rlo, ilo), min(rhi, ihi)
-        if ok_all and rlo <= rhi:
+        ok, rlo, rhi = _admissible(rows, m, g - gamma, v_limit)
+        if ok:
             return min(max(v, rlo), rhi), nb
     # no admissible speed even at γ = 1: the candidate with the smallest worst violation of
     # the γ = 1 rows, the deepest worst-case entry over the tick (first of ties)
