@@ -101,6 +101,7 @@ from numpy.typing import NDArray
 from navstack.errors import ConfigError
 from navstack.robots.quad import laws_kernel as lk
 from navstack.robots.quad.laws_kernel import SLIDE_BRAKE as SLIDE_BRAKE
+from navstack.robots.quad.laws_kernel import SLIDE_FACE as SLIDE_FACE
 from navstack.robots.quad.laws_kernel import SLIDE_KEEP as SLIDE_KEEP
 from navstack.robots.quad.laws_kernel import SLIDE_OFFSET as SLIDE_OFFSET
 from navstack.robots.quad.laws_kernel import SLIDE_PICK as SLIDE_PICK
@@ -500,6 +501,7 @@ def slide_direction(
     goal: Array,
     previous: Array | None = None,
     interior: Array | None = None,
+    faces: Array | None = None,
 ) -> Array:
     """Unit direction of the slide along the surface at p_n (beyond the thesis).
 
@@ -520,6 +522,15 @@ def slide_direction(
        unicycle's "ties to the left"); else ``P e_x``, then ``P e_y``. Deterministic: the
        velocity, which carries the disturbance's noise, is not used.
 
+    Near the map's bounds (``faces``, :func:`~navstack.robots.quad.laws_kernel.slide_faces`)
+    each candidate is first projected onto the tangent directions that do not point out
+    through a face the robot is within :data:`SLIDE_FACE` of (``t · n = 0``, ``t · f <= 0``);
+    "into the box, away from those faces" joins the tie-breaks before the left turn, and the
+    longest such projection of ``±e_x, ±e_y, ±e_z`` replaces ``P e_x``, ``P e_y``. The
+    bound rows stop the robot at a face whatever the direction; a direction into it (a side
+    kept from another obstacle, the goal's projection under a sphere) would leave the robot
+    pressed into the corner of the face and the surface until the run ends.
+
     Parameters
     ----------
     normal : ndarray, shape (3,)
@@ -532,6 +543,8 @@ def slide_direction(
         The slide direction of the previous tick of this avoidance episode.
     interior : ndarray, shape (3,), optional
         A point inside p_n's obstacle (its centre), m.
+    faces : ndarray, shape (k, 3), optional
+        Outward unit normals of the bounds' faces near the robot, k <= 3; None: no bounds.
 
     Returns
     -------
@@ -542,6 +555,7 @@ def slide_direction(
         _f(normal), _f(position), _f(goal), previous is not None,
         _f(previous) if previous is not None else _ZERO3, interior is not None,
         _f(interior) if interior is not None else _ZERO3,
+        np.zeros((0, 3)) if faces is None else np.ascontiguousarray(faces, dtype=np.float64),
     )  # fmt: skip
 
 

@@ -47,6 +47,10 @@ SLIDE_BRAKE = 0.1
 """Approach speed toward p_n (m/s) at and above which the slide's wish brakes with all of
 U_n,max; below it the wish's share of U_n,max falls linearly to none at rest."""
 
+SLIDE_FACE = 0.1
+"""Distance of the robot's centre from a face of the map's bounds (m) within which the slide's
+direction may not point out through that face (:func:`slide_faces`)."""
+
 
 @ieee_kernel
 def dot3(a: Array, b: Array) -> float:
@@ -391,6 +395,64 @@ def _tangent(x: Array, n: Array) -> Array:
 
 
 @ieee_kernel
+def slide_faces(p: Array, low: Array, high: Array) -> Array:
+    """Outward unit normals of the bounds' faces within :data:`SLIDE_FACE` of ``p``, shape
+    (k, 3), k <= 3 (a box's centre is near at most one face per axis); in the order x, y, z."""
+    faces = np.zeros((3, 3))
+    k = 0
+    for i in range(3):
+        if high[i] - p[i] <= SLIDE_FACE:
+            faces[k, i] = 1.0
+            k += 1
+        elif p[i] - low[i] <= SLIDE_FACE:
+            faces[k, i] = -1.0
+            k += 1
+    return faces[:k].copy()
+
+
+@ieee_kernel
+def _cone_tangent(x: Array, n: Array, faces: Array) -> Array:
+    """The projection of ``x`` onto the cone ``{t : t · n = 0, t · f_j <= 0}``, ``f_j`` the rows
+    of ``faces`` (shape (k, 3), k <= 3): the tangent directions that do not leave the box.
+
+    The projection onto a polyhedral cone is the projection onto the span of one of its faces;
+    each subset of the ``f_j`` held as equalities gives one, and the longest feasible one is the
+    closest point of the cone (``||x - t||² = ||x||² - ||t||²`` for orthogonal projections).
+    With no faces it is :func:`_tangent`.
+    """
+    k = faces.shape[0]
+    if k == 0:
+        return _tangent(x, n)
+    best = np.zeros(3)
+    best_len = -1.0
+    basis = np.empty((4, 3))
+    for mask in range(1 << k):
+        basis[0] = n  # Gram-Schmidt on n and the faces held as equalities
+        m = 1
+        for j in range(k):
+            if mask & (1 << j):
+                b = faces[j].copy()
+                for q in range(m):
+                    b = _tangent(b, basis[q])
+                lb = norm3(b)
+                if lb > 1e-9:
+                    basis[m] = b / lb
+                    m += 1
+        t = x.copy()
+        for q in range(m):
+            t = _tangent(t, basis[q])
+        ok = True
+        for j in range(k):
+            if not (mask & (1 << j)) and dot3(t, faces[j]) > 1e-12:
+                ok = False
+        lt = norm3(t)
+        if ok and lt > best_len:
+            best = t
+            best_len = lt
+    return best
+
+
+@ieee_kernel
 def slide_direction(
     normal: Array,
     p: Array,
@@ -399,44 +461,72 @@ def slide_direction(
     previous: Array,
     has_interior: bool,
     interior: Array,
+    faces: Array,
 ) -> Array:
     """Unit direction of the slide along the surface at p_n (beyond the thesis;
-    :func:`navstack.robots.quad.laws.slide_direction`)."""
+    :func:`navstack.robots.quad.laws.slide_direction`); every candidate is projected onto the
+    tangent directions that do not leave the box through ``faces`` (:func:`slide_faces`)."""
     nn = norm3(normal)
     n = np.empty(3)
     for i in range(3):
         n[i] = normal[i] / nn
     if has_previous:
-        t = _tangent(previous, n)
+        t = _cone_tangent(previous, n, faces)
         if norm3(t) >= SLIDE_KEEP:
             return t / norm3(t)
     to_goal = goal - p
     gl = norm3(to_goal)
     ghat = to_goal / gl if gl > 1e-9 else np.zeros(3)
-    t = _tangent(ghat, n)
+    t = _cone_tangent(ghat, n, faces)
     length = norm3(t)
     if length >= SLIDE_PICK:
         return t / length
     if has_interior:
-        t = _tangent(p - interior, n)
+        t = _cone_tangent(p - interior, n, faces)
         length = norm3(t)
         if length >= SLIDE_OFFSET:
             return t / length
+    k = faces.shape[0]
+    if k > 0:  # into the box, away from the faces it is near
+        inward = np.zeros(3)
+        for j in range(k):
+            inward -= faces[j]
+        t = _cone_tangent(inward, n, faces)
+        length = norm3(t)
+        if length >= SLIDE_PICK:
+            return t / length
     left = np.empty(3)  # e_z × ĝ
     left[0], left[1], left[2] = -ghat[1], ghat[0], 0.0
-    t = _tangent(left, n)
+    t = _cone_tangent(left, n, faces)
     length = norm3(t)
     if length >= 1e-3:
         return t / length
     ex = np.zeros(3)
     ex[0] = 1.0
-    t = _tangent(ex, n)
-    length = norm3(t)
-    if length >= 0.1:
-        return t / length
     ey = np.zeros(3)
     ey[1] = 1.0
-    t = _tangent(ey, n)  # n along e_x: e_y is in the plane
+    if k == 0:
+        t = _tangent(ex, n)
+        length = norm3(t)
+        if length >= 0.1:
+            return t / length
+        t = _tangent(ey, n)  # n along e_x: e_y is in the plane
+        return t / norm3(t)
+    best = np.zeros(3)  # near faces: the longest of the axes' projections that stay inside
+    best_len = 0.0
+    for i in range(6):
+        axis = np.zeros(3)
+        axis[i % 3] = 1.0 if i < 3 else -1.0
+        t = _cone_tangent(axis, n, faces)
+        length = norm3(t)
+        if length > best_len:
+            best = t
+            best_len = length
+    if best_len > 1e-9:
+        return best / best_len
+    t = _tangent(ex, n)  # boxed in (no tangent direction stays inside): the faces ignored
+    if norm3(t) < 0.1:
+        t = _tangent(ey, n)
     return t / norm3(t)
 
 

@@ -36,6 +36,7 @@ from navstack.robots.quad.laws_kernel import (
     norm3,
     shared_avoidance,
     slide_direction,
+    slide_faces,
     slide_wish,
     tracking,
 )
@@ -665,9 +666,13 @@ def shared_step(
                     mem_zeta == 1 or t - mem[M_SLIDE_TIME] <= prm[P_SLIDE_MEMORY]
                 )
                 interior = region[R_CENTER : R_CENTER + 3].copy()
+                if prm[P_HAS_BOUNDS] != 0.0:
+                    faces = slide_faces(p, prm[P_LOW : P_LOW + 3], prm[P_HIGH : P_HIGH + 3])
+                else:
+                    faces = np.zeros((0, 3))
                 slide = slide_direction(
                     normal, p, r_p, keep, mem[M_SLIDE : M_SLIDE + 3].copy(),
-                    region[R_SHIFTED] == 0.0, interior,
+                    region[R_SHIFTED] == 0.0, interior, faces,
                 )  # fmt: skip
                 has_slide = True
                 wish = slide_wish(

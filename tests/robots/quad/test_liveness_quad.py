@@ -11,7 +11,11 @@ quad reaches the goal *and* never enters the avoidance region (min clearance - r
   Q-Drone limits as well as the section 6.1 ones;
 - a window in a wall of boxes (10 m x 10 m, so that going round is not an option) on the
   straight line, as narrow as 2r + 0.2 m at the section 6.1 speeds and 2r + 0.1 m at the
-  Q-Drone's: the quad flies through the hole.
+  Q-Drone's: the quad flies through the hole;
+- the map's bounds: two ``quad_field_navigation`` trials in which the slide's direction
+  pointed out through a face (a side kept from the previous obstacle, the goal's projection
+  under a sphere) and the robot stayed pressed into the corner of the face and the surface
+  (the floor beside a wall; the floor, the x face and a sphere) until the run ended.
 
 Before the slide (``QuadAvoidanceConfig(slide=False)``, the parent commit's controller) every
 one of them ends ``stalled`` or ``timeout`` in front of the obstacle (the chapter-5 law brakes
@@ -21,9 +25,12 @@ along U_n only). The mechanism itself (the barrier rows still hold with the slid
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
+from navstack.mission import run_mission
 from navstack.robots.quad.geometry import braking_margin, max_accel_along
 from navstack.robots.quad.laws import (
     QuadAvoidanceConfig,
@@ -32,9 +39,13 @@ from navstack.robots.quad.laws import (
     slide_direction,
     slide_wish,
 )
+from navstack.robots.quad.laws_kernel import SLIDE_FACE, slide_faces
 from navstack.robots.quad.result import QuadResult
-from navstack.robots.quad.scenario import QuadRunSpec, run_quad
-from navstack.world.shapes import Box, Obstacle
+from navstack.robots.quad.scenario import QUAD_SCENARIOS, QuadRunSpec, run_quad
+from navstack.sequencing import SequencerConfig
+from navstack.sequencing.navigator import ReplanConfig
+from navstack.world.mapfile import load_map
+from navstack.world.shapes import Box, Obstacle, Sphere
 from navstack.world.spec import MapSpec
 
 TOL = 1e-3
@@ -153,6 +164,118 @@ def test_window_on_the_line_is_flown_through(preset: str, hole: float) -> None:
     assert_reached_and_clear(res)
     y, z = crossing(res, DIST[preset])
     assert abs(y) < hole / 2 and abs(z - Z) < hole / 2  # through the hole, not round the wall
+
+
+# -- the map's bounds --------------------------------------------------------------------------
+
+FIELD_TRIALS = {
+    # quad_field_navigation trial: (simulation seed, its three unplanned spheres (centre, radius))
+    564: (
+        3192119603,
+        (
+            ((1.5245426970099176, -0.506784927422639, 0.6030149793267907), 0.12458774482633844),
+            ((-1.0096168913364916, 1.540458063543762, 1.0180059284931053), 0.189020945111889),
+            ((1.5713473115154561, 0.48656215752539533, 0.29654009210032095), 0.16531408131407033),
+        ),
+    ),
+    930: (
+        3507550062,
+        (
+            ((-0.6902706192362693, 0.8342272615882187, 0.6531930878841317), 0.19179405969503965),
+            ((-0.9003388645801695, -1.1203166164307359, 0.24287512463747946), 0.13132342324141297),
+            ((1.5711935587755423, -0.3606261980485481, 1.6014846978508568), 0.13795210073272546),
+        ),
+    ),
+}
+
+
+@pytest.mark.parametrize("trial", sorted(FIELD_TRIALS))
+def test_field_trial_pressed_into_a_face_reaches(trial: int) -> None:
+    """``quad_field_navigation`` trials 564 and 930 (planner none, the study's defaults): the
+    slide's direction pointed out through the floor (and, in 564, the x face beside a sphere
+    resting 0.13 m above the floor); both ended ``stalled``/``timeout`` at z = 0 pressed into
+    the corner. With the direction held inside the box both reach the goal, clear."""
+    seed, spheres = FIELD_TRIALS[trial]
+    unplanned = tuple(
+        Sphere(id=f"random-{i}", center=c, radius=r) for i, (c, r) in enumerate(spheres)
+    )
+    spec = replace(load_map("fig6_7"), unplanned=unplanned)
+    run = replace(QUAD_SCENARIOS.get("fig6_7")().run, seed=seed)
+    mission = run_mission(
+        spec,
+        run,
+        None,
+        use_planner=False,
+        sequencer=SequencerConfig(follow="path", acceptance_radius=1.0),
+        replan=ReplanConfig(enabled=True),
+    )
+    metrics = mission.metrics()
+    assert metrics["status"] == "reached_goal", metrics["status"]
+    assert metrics["min_clearance_minus_r"] >= -TOL, metrics["min_clearance_minus_r"]
+    assert float(np.min(mission.sim.position[:, 2])) > 0.0  # stayed inside the bounds
+
+
+def test_slide_faces_are_the_faces_within_reach() -> None:
+    low, high = np.array([-1.0, -1.0, 0.0]), np.array([1.0, 1.0, 2.0])
+    p = np.array([1.0 - SLIDE_FACE / 2, 0.0, SLIDE_FACE / 4])
+    np.testing.assert_array_equal(slide_faces(p, low, high), [[1, 0, 0], [0, 0, -1]])
+    assert slide_faces(np.array([0.0, 0.0, 1.0]), low, high).shape == (0, 3)
+
+
+def test_slide_direction_never_points_out_through_a_near_face() -> None:
+    """Random surface normals, near faces and candidates: the direction lies in the tangent
+    plane, does not point out through any near face, and is the closest such direction to the
+    goal's projection whenever that one is long enough (checked against a sweep of the plane's
+    directions); with no faces it is the direction without them."""
+    rng = np.random.default_rng(5)
+    axes = np.eye(3)
+    checked = 0
+    for _ in range(400):
+        n = rng.normal(size=3)
+        n /= np.linalg.norm(n)
+        k = int(rng.integers(1, 4))
+        idx = rng.choice(3, size=k, replace=False)
+        faces = np.array([axes[i] * rng.choice([-1.0, 1.0]) for i in sorted(idx)])
+        p = rng.uniform(-1, 1, 3)
+        goal = p + rng.normal(size=3) * 3.0
+        t = slide_direction(n, p, goal, faces=faces)
+        assert abs(np.linalg.norm(t) - 1.0) < 1e-9
+        assert abs(t @ n) < 1e-9
+        inside = bool(np.all(faces @ t <= 1e-9))
+        # a sweep of the unit directions of the tangent plane that stay inside
+        a = np.cross(n, axes[int(np.argmin(np.abs(n)))])
+        a /= np.linalg.norm(a)
+        b = np.cross(n, a)
+        ang = np.linspace(0.0, 2 * np.pi, 20001)
+        dirs = np.outer(np.cos(ang), a) + np.outer(np.sin(ang), b)
+        ok = dirs[np.all(dirs @ faces.T <= 1e-12, axis=1)]
+        g = (goal - p) / np.linalg.norm(goal - p)
+        if ok.size == 0:
+            continue  # boxed in: no direction stays inside (the faces are then ignored)
+        assert inside
+        best = float(np.max(ok @ g))
+        if best >= 0.1:  # the goal's projection onto the cone picks the direction
+            assert t @ g >= best - 1e-6
+            checked += 1
+    assert checked > 100
+    n = np.array([-1.0, 0.0, 0.0])
+    np.testing.assert_array_equal(
+        slide_direction(n, np.zeros(3), np.array([6.0, 1.0, -1.0]), faces=np.zeros((0, 3))),
+        slide_direction(n, np.zeros(3), np.array([6.0, 1.0, -1.0])),
+    )
+
+
+def test_slide_direction_at_the_floor_keeps_a_side_along_it() -> None:
+    """A wall with normal -e_x, the floor near (outward -e_z): a kept direction down the wall
+    is not kept (all of it points out through the floor); the goal's side along the wall is."""
+    n = np.array([-1.0, 0.0, 0.0])
+    p = np.array([0.0, 0.0, 0.01])
+    floor = np.array([[0.0, 0.0, -1.0]])
+    prev = np.array([0.0, -0.3, -0.954])
+    t = slide_direction(n, p, np.array([3.0, 2.0, 0.0]), previous=prev, faces=floor)
+    np.testing.assert_allclose(t, [0.0, 1.0, 0.0], atol=1e-12)
+    kept = slide_direction(n, p, np.array([3.0, 2.0, 0.0]), previous=prev)
+    assert kept[2] < -0.9  # without the face the side down the wall is kept
 
 
 # -- the mechanism -----------------------------------------------------------------------------
