@@ -172,6 +172,8 @@ TICK = "compute per tick (µs)"
 BT_ROW = ({"spec": "bug_trap_1000"},)
 STRESS = "bug_trap_stress/report.md"
 HA_BT = "held_alpha_bug_trap/report.md"
+HA_BTR = "held_alpha_bug_trap_replan/report.md"
+HA_BTR_ROW = ({"spec": "held_alpha_bug_trap_replan", "scenario": "bug_trap"},)
 QFN = "quad_field_navigation/report.md"
 HA_F = "held_alpha_field/report.md"
 STRESS_IN = ({"spec": "bug_trap_stress", "assumptions": "within"},)
@@ -240,7 +242,7 @@ CHECKS = (
     # the quad field on the navigation defaults
     Check(
         README,
-        "had **0 violations**\n(worst −0.03 mm, inside the 1 mm tolerance) and success {} /",
+        "had **0 violations**\n(worst +2.9 mm) and success {} /",
         QFN,
         ({"planner": "none"},),
         SUCCESS,
@@ -248,7 +250,15 @@ CHECKS = (
     ),
     Check(
         README,
-        "inside the 1 mm tolerance) and success 99.6 % / {}",
+        "(worst {}) and success 100.0 % / 100.0 %",
+        QFN,
+        ({"planner": "none"},),
+        WORST,
+        one(mm),
+    ),
+    Check(
+        README,
+        "(worst +2.9 mm) and success 100.0 % / {}",
         QFN,
         ({"planner": "rrt"},),
         SUCCESS,
@@ -277,6 +287,22 @@ CHECKS = (
         HA_BT,
         ({"fault": "disturbance_hold"},),
         FWORST,
+        one(lambda c: f"{number(c):+.4f} m"),
+    ),
+    Check(
+        README,
+        "the navigation default, all {} trials of",
+        HA_BTR,
+        HA_BTR_ROW,
+        "trials",
+        one(same),
+    ),
+    Check(
+        README,
+        "reach the goal with 0 violations (worst\n{})",
+        HA_BTR,
+        HA_BTR_ROW,
+        WORST,
         one(lambda c: f"{number(c):+.4f} m"),
     ),
     Check(
