@@ -208,6 +208,7 @@ class _Moving:
     """A goal moving at constant velocity over the tick (a path-following target)."""
 
     moving = False  # the run still ends at the final goal
+    along_path = True  # the plan has chosen the side round each obstacle
 
     def __init__(self, position: Array, velocity: Array) -> None:
         self.position, self.velocity = position, velocity

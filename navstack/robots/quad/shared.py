@@ -503,6 +503,7 @@ class QuadSharedController:
             float(dt),
             refs,
             bool(reference.moving),
+            bool(getattr(reference, "along_path", False)),
             params,
             samples,
             starts,

@@ -544,6 +544,7 @@ def shared_step(
     dt: float,
     refs: Array,
     ref_moving: bool,
+    ref_path: bool,
     params: Array,
     samples: Array,
     s_start: IntArray,
@@ -559,7 +560,9 @@ def shared_step(
 
     ``refs`` rows hold the reference (position, velocity, acceleration; shape (9,)) at
     ``t`` and, for the exit test, at ``t + dt + j τ``, ``j < exit_steps``,
-    ``τ = exit_horizon / exit_steps``.
+    ``τ = exit_horizon / exit_steps``. ``ref_moving``: a moving target (no slide);
+    ``ref_path``: a target moving along a plan (the slide's side is picked afresh from it on
+    each new obstacle and each new episode).
     """
     u_max = prm[P_UMAX : P_UMAX + 3]
     v_max = prm[P_VMAX : P_VMAX + 3]
@@ -662,9 +665,12 @@ def shared_step(
                 and still
                 and not near_moving
             ):
-                keep = mem[M_HAS_SLIDE] != 0.0 and (
-                    mem_zeta == 1 or t - mem[M_SLIDE_TIME] <= prm[P_SLIDE_MEMORY]
-                )
+                if ref_path:  # the plan has picked the side: kept on one obstacle only
+                    keep = mem[M_HAS_SLIDE] != 0.0 and mem_zeta == 1 and mem[M_ID] == ids[cand]
+                else:
+                    keep = mem[M_HAS_SLIDE] != 0.0 and (
+                        mem_zeta == 1 or t - mem[M_SLIDE_TIME] <= prm[P_SLIDE_MEMORY]
+                    )
                 interior = region[R_CENTER : R_CENTER + 3].copy()
                 if prm[P_HAS_BOUNDS] != 0.0:
                     faces = slide_faces(p, prm[P_LOW : P_LOW + 3], prm[P_HIGH : P_HIGH + 3])

@@ -31,6 +31,7 @@ import numpy as np
 import pytest
 
 from navstack.mission import run_mission
+from navstack.planning.presets import load_preset
 from navstack.robots.quad.geometry import braking_margin, max_accel_along
 from navstack.robots.quad.laws import (
     QuadAvoidanceConfig,
@@ -42,6 +43,7 @@ from navstack.robots.quad.laws import (
 from navstack.robots.quad.laws_kernel import SLIDE_FACE, slide_faces
 from navstack.robots.quad.result import QuadResult
 from navstack.robots.quad.scenario import QUAD_SCENARIOS, QuadRunSpec, run_quad
+from navstack.robots.registry import get_robot
 from navstack.sequencing import SequencerConfig
 from navstack.sequencing.navigator import ReplanConfig
 from navstack.world.mapfile import load_map
@@ -213,6 +215,24 @@ def test_field_trial_pressed_into_a_face_reaches(trial: int) -> None:
     assert metrics["status"] == "reached_goal", metrics["status"]
     assert metrics["min_clearance_minus_r"] >= -TOL, metrics["min_clearance_minus_r"]
     assert float(np.min(mission.sim.position[:, 2])) > 0.0  # stayed inside the bounds
+
+
+def test_window_off_the_line_behind_a_plan_is_flown_through() -> None:
+    """``maps/liveness/window_080.yaml`` (a 0.8 m window 1.6 m left of and 0.7 m above the
+    straight line) behind its RRT plan at margin 0.0625 m: the quad meets the frame at speed,
+    slides along it past the window onto the frame's other side. With the side kept from the
+    first piece of the frame (and for 3 s after each episode) it slid on, away from the window,
+    and timed out after 13 switches; with the side picked afresh from the target along the plan
+    on each new piece and each new episode it passes through the window."""
+    spec = load_map("maps/liveness/window_080.yaml")
+    planner = replace(load_preset("rrt"), margin=0.0625, adapt_margin=False)
+    mission = run_mission(spec, get_robot("quad").run_spec(spec, {"seed": 0}), planner)
+    metrics = mission.metrics()
+    assert metrics["status"] == "reached_goal", (metrics["status"], metrics["switches"])
+    assert metrics["min_clearance_minus_r"] >= -TOL, metrics["min_clearance_minus_r"]
+    x = mission.sim.position[:, 0]
+    crossing_at = mission.sim.position[int(np.flatnonzero(x > 4.0)[0])]
+    assert abs(crossing_at[1] - 1.6) < 0.4 and abs(crossing_at[2] - 2.2) < 0.4  # the window
 
 
 def test_slide_faces_are_the_faces_within_reach() -> None:
