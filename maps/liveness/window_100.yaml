@@ -1,6 +1,6 @@
 # Liveness class "windows in a wall" (quad-rotor): a 0.2 m wall across the whole flight
-# space with a 1.0 m x 1.0 m window 0.3 m to the left of the straight line, its sill 0.1 m above the floor;
-# r = 0.25 m. Only a path through the window reaches the goal.
+# space with a 1.0 m x 1.0 m window 0.3 m to the left of the straight line, its sill 0.1 m
+# above the floor; r = 0.25 m. Only a path through the window reaches the goal.
 name: window_100
 dimension: 3
 bounds: {low: [-1, -3, 0], high: [9, 3, 3]}

@@ -53,7 +53,8 @@ to the wish ``β U_n,max + k (s t - v_T) - k max(v · n, 0) n`` (:func:`slide_wi
 every near obstacle's row ``min_δ ġ_k(u) >= -κ g_k``, p_n's included, in the box of limits
 (the same rows as above; when the wish meets them it is the answer). Here ``t`` is a unit
 direction in the surface's tangent plane at p_n (``n`` its outward normal), chosen once per
-avoidance episode and kept ``slide_memory`` s after it (:func:`slide_direction`: the goal
+avoidance episode and kept ``slide_memory`` s after it (behind a plan: while p_n stays on
+one obstacle; :func:`slide_direction`: the goal
 direction's projection on the plane; exactly head-on, away from the obstacle's centre, then
 to the left of the goal direction), ``s`` a slide speed, ``v_T`` the tangential velocity and
 ``β`` the share of U_n,max (all of it while the robot approaches p_n, none at rest).
@@ -286,7 +287,10 @@ class QuadAvoidanceConfig:
         How long after an avoidance episode ends its slide's side is kept for the next one,
         s (>= 0): tracking toward a goal behind a wide obstacle brings the robot back before
         it has passed the edge, and the next episode must not choose afresh (the goal's
-        projection then points back).
+        projection then points back). Not behind a plan: a target moving along a plan has
+        chosen the side round each obstacle, so the side is picked afresh from it on each
+        new obstacle of p_n and each new episode (a side kept from one piece of a window's
+        frame carried the robot along the wall away from the window).
     """
 
     kind: AvoidanceKind = "shared"
