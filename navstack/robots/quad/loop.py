@@ -38,6 +38,7 @@ from navstack.robots.quad.translational import (
     TranslationalModel,
     TranslationalState,
 )
+from navstack.sequencing.follower import PathFollower
 from navstack.sim.loop import GoalSource, MovingGoal, Outcome, SimConfig, Simulation, Tick
 from navstack.sim.status import ExitStatus
 
@@ -205,13 +206,15 @@ class _Point:
 
 
 class _Moving:
-    """A goal moving at constant velocity over the tick (a path-following target)."""
+    """A goal moving at constant velocity over the tick (a path-following target, or a
+    waypoint's point at rest); ``along_path``: a target along a plan's path, which has chosen
+    the side round each obstacle (the slide's side rule)."""
 
     moving = False  # the run still ends at the final goal
-    along_path = True  # the plan has chosen the side round each obstacle
 
-    def __init__(self, position: Array, velocity: Array) -> None:
+    def __init__(self, position: Array, velocity: Array, along_path: bool) -> None:
         self.position, self.velocity = position, velocity
+        self.along_path = along_path
 
     def __call__(self, t: float) -> Reference:
         return Reference(self.position.copy(), self.velocity.copy(), np.zeros(3))
@@ -302,7 +305,9 @@ class QuadLoop:
             return source.reference
         if self._mover is not None:  # a target along the path: its velocity is ṗ_g of (5.4)
             vel = np.array(self._mover.goal_velocity(), dtype=np.float64)
-            return _Moving(np.array(goal, dtype=np.float64), vel)
+            inner = getattr(self._mover, "source", self._mover)  # a navigator's current source
+            along = isinstance(inner, PathFollower)
+            return _Moving(np.array(goal, dtype=np.float64), vel, along)
         if self._point is None or self._point.goal != goal:
             self._point = _Point(goal)
         return self._point
