@@ -315,10 +315,12 @@ def coarse(prm: Array, samples: Array, p: Array) -> tuple[Array, float]:
     b0, b1, b2 = y * a2 - z * a1, z * a0 - x * a2, x * a1 - y * a0
     n = SPHERE_FRACTIONS.shape[0]
     pts = np.empty((n, 3))
+    sp, cp = 0.0, 1.0  # sin and cos of the polar angle, evaluated once per ring
     for k in range(n):
-        phi = SPHERE_FRACTIONS[k] * cap
-        sp = math.sin(phi)
-        l0, l1, l2 = sp * SPHERE_COS[k], sp * SPHERE_SIN[k], math.cos(phi)
+        if k == 0 or SPHERE_FRACTIONS[k] != SPHERE_FRACTIONS[k - 1]:
+            phi = SPHERE_FRACTIONS[k] * cap
+            sp, cp = math.sin(phi), math.cos(phi)
+        l0, l1, l2 = sp * SPHERE_COS[k], sp * SPHERE_SIN[k], cp
         pts[k, 0] = c0 + rho * (l0 * a0 + l1 * b0 + l2 * x)
         pts[k, 1] = c1 + rho * (l0 * a1 + l1 * b1 + l2 * y)
         pts[k, 2] = c2 + rho * (l0 * a2 + l1 * b2 + l2 * z)
@@ -445,6 +447,25 @@ def closest_point(
     if not refine:
         k = _first_min(g)
         return pts[k].copy(), g[k], d[k], h
+    return refine_samples(prm, p, v, u_max, alpha, pts, g, h, starts, tol)
+
+
+@ieee_kernel
+def refine_samples(
+    prm: Array,
+    p: Array,
+    v: Array,
+    u_max: Array,
+    alpha: float,
+    pts: Array,
+    g: Array,
+    h: float,
+    starts: int,
+    tol: float,
+) -> tuple[Array, float, float, float]:
+    """The refining half of :func:`closest_point` from its coarse samples ``pts`` (shape (n,
+    3), m), their margins ``g`` (shape (n,), m) and spacing ``h`` (m): ``(point, margin,
+    distance, spacing)``."""
     n = g.shape[0]
     # the first 4 * starts entries of a stable argsort (NaN last)
     want = min(4 * starts, n)

@@ -39,10 +39,10 @@ from navstack.robots.quad.laws_kernel import (
     slide_wish,
     tracking,
 )
+from navstack.robots.quad.search_cache import Cache, cached_search, new_cache
 from navstack.robots.quad.search_kernel import (
     R_CENTER,
     R_SHIFTED,
-    closest_point,
     coarse_error_bound,
     margins,
     normal_at,
@@ -66,7 +66,7 @@ ROW_DEPTH = 1.0
 """Distance of the virtual point behind the surface that linearises a row from inside its
 region, m (:func:`barrier_row_point`)."""
 
-COARSE, BAND, FULL = 0, 1, 2
+COARSE, BAND, FULL, ANY = 0, 1, 2, 3
 """Search modes of :func:`worst_point`."""
 
 # settings array layout
@@ -190,6 +190,7 @@ def worst_point(
     threshold: float,
     mode: int,
     tau: float,
+    cache: Cache,
 ) -> Array:
     """Worst point over the candidates for the α_max margin (``W_FOUND`` 0: all clearly safe).
 
@@ -207,7 +208,11 @@ def worst_point(
     ``COARSE``: no refinement; ``FULL``: refine every candidate whose coarse value less
     its bound could still be the smallest (1 cm final step: the brake direction);
     ``BAND``: refine only where the coarse value lies within its bound above the
-    threshold, the only case in which refining can change the decision.
+    threshold, the only case in which refining can change the decision; ``ANY``: whether
+    the ``COARSE`` result's margin is at most ``threshold``, stopping at the first candidate
+    that shows it (``W_FOUND`` and ``W_MARGIN`` then decide ``W_MARGIN <= threshold`` as the
+    ``COARSE`` result would; the point is not the worst). The searches go through the
+    tick's memo ``cache`` (:mod:`~navstack.robots.quad.search_cache`).
     """
     out = np.zeros(W_SIZE)
     n = params.shape[0]
@@ -248,7 +253,16 @@ def worst_point(
         if clear[c] - c_shift > c_rad + min(threshold, best) + r:
             continue
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
-        pt, g, d, h = closest_point(params[c], smp, q, w, u_max, a_max, False, 2, 5e-5)
+        pt, g, d, h = cached_search(cache, c, params[c], smp, q, w, u_max, a_max, False, 2, 5e-5)
+        if mode == ANY:
+            # the COARSE result keeps the first candidate's margin if that is NaN (no later
+            # one compares below it), else the smallest: this one decides it already
+            if count == 0 and math.isnan(g):
+                _set_worst(out, pt, g, d, c, h)
+                return out
+            if g <= threshold:
+                _set_worst(out, pt, g, d, c, h)
+                return out
         bound = coarse_error_bound(h, c_speed, max(clear[c] - c_moved - r, 0.0), decel)
         pts[count] = pt
         gs[count] = g
@@ -266,9 +280,13 @@ def worst_point(
         g, d, h = gs[j], ds[j], hs[j]
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
         if mode == FULL and g - bounds[j] <= best:  # 1 cm steps: the brake direction
-            pt, g, d, h = closest_point(params[c], smp, qs[j], ws[j], u_max, a_max, True, 1, 1e-2)
+            pt, g, d, h = cached_search(
+                cache, c, params[c], smp, qs[j], ws[j], u_max, a_max, True, 1, 1e-2
+            )
         elif mode == BAND and threshold < g and g <= threshold + bounds[j]:
-            pt, g, d, h = closest_point(params[c], smp, qs[j], ws[j], u_max, a_max, True, 2, 5e-5)
+            pt, g, d, h = cached_search(
+                cache, c, params[c], smp, qs[j], ws[j], u_max, a_max, True, 2, 5e-5
+            )
         if moving[c] and tau != 0.0:  # the point where the obstacle stands at that state
             pt = pt + tau * vel[c]
         if out[W_FOUND] == 0.0 or g < out[W_MARGIN]:
@@ -291,6 +309,7 @@ def _sticky(
     moving: BoolArray,
     ids: IntArray,
     mem: Array,
+    cache: Cache,
 ) -> Array:
     """The previous p_n's basin (refined from it) if its margin is within :data:`TIE` of the
     best coarse sample over all candidates; ``W_FOUND`` 0: search afresh."""
@@ -309,7 +328,7 @@ def _sticky(
         q, g, dk = refine_from(params[c], p, w, u_max, prm[P_ALPHA_MAX], pn, 0.05, 1e-2)
         coarse = worst_point(
             prm, p, v, params, samples, s_start, s_count, clear, origin, vel, moving,
-            math.inf, COARSE, 0.0,
+            math.inf, COARSE, 0.0, cache,
         )  # fmt: skip
         if coarse[W_FOUND] == 0.0 or g <= coarse[W_MARGIN] + TIE:
             _set_worst(out, q, g, dk, c, 0.05)
@@ -330,6 +349,7 @@ def _near(
     origin: Array,
     ids: IntArray,
     worst: Array,
+    cache: Cache,
 ) -> tuple[Array, Array]:
     """(p_n, the worst points of the other obstacles whose condition can bind, shape (m,
     W_SIZE)).
@@ -363,12 +383,12 @@ def _near(
         if clear[c] - shift > rad + limit + r:
             continue
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
-        pt, g, d, h = closest_point(params[c], smp, p, v, u_max, a_max, False, 2, 5e-5)
+        pt, g, d, h = cached_search(cache, c, params[c], smp, p, v, u_max, a_max, False, 2, 5e-5)
         bound = coarse_error_bound(h, speed, max(clear[c] - moved - r, 0.0), prm[P_DECEL])
         if g - bound > limit:
             continue
         if h > 0.0:  # outside the region: refine (inside, it is exact)
-            pt, g, d, h = closest_point(params[c], smp, p, v, u_max, a_max, True, 1, 1e-2)
+            pt, g, d, h = cached_search(cache, c, params[c], smp, p, v, u_max, a_max, True, 1, 1e-2)
         if g <= limit:
             _set_worst(found[m], pt, g, d, c, h)
             m += 1
@@ -465,6 +485,7 @@ def _exit_test(
     dt: float,
     u_s: Array,
     mem: Array,
+    cache: Cache,
 ) -> tuple[float, int, Array]:
     """(margin one tick ahead under tracking, ζ, worst point there): ζ = 0 only if the
     look-ahead under the tracking law stays above ``exit_margin`` (the last p_n tried first
@@ -476,7 +497,7 @@ def _exit_test(
     p1, v1 = model_step(p, v, u_s, dt, u_max, v_max)
     first = worst_point(
         prm, p1, v1, params, samples, s_start, s_count, clear, origin, vel, moving,
-        em, BAND, dt,
+        em, BAND, dt, cache,
     )  # fmt: skip
     margin = first[W_MARGIN] if first[W_FOUND] != 0.0 else math.inf
     if margin <= em:
@@ -506,7 +527,7 @@ def _exit_test(
                 return margin, 1, first
         cp = worst_point(
             prm, qs[j], ws[j], params, samples, s_start, s_count, clear, origin, vel, moving,
-            em, COARSE, ahead,
+            em, ANY, ahead, cache,
         )  # fmt: skip
         if cp[W_FOUND] != 0.0 and cp[W_MARGIN] <= em:
             return margin, 1, first
@@ -568,10 +589,11 @@ def shared_step(
     r_p = ref[0:3]
     u_s = _bounded(prm, tracking(p, v, r_p, ref[3:6], ref[6:9], alpha, u_max), p, v)
     mem_zeta = int(mem[M_ZETA])
+    cache = new_cache(params, s_count)
     if prm[P_LITERAL] != 0.0:
         worst = worst_point(
             prm, p, v, params, samples, s_start, s_count, clear, origin, vel, moving,
-            0.0, BAND, 0.0,
+            0.0, BAND, 0.0, cache,
         )  # fmt: skip
         margin = worst[W_MARGIN] if worst[W_FOUND] != 0.0 else math.inf
         zeta = 1 if margin <= 0.0 else 0
@@ -579,14 +601,14 @@ def shared_step(
         _, p1, v1 = _entry_state(prm, p, v, ref, dt)
         worst = worst_point(
             prm, p1, v1, params, samples, s_start, s_count, clear, origin, vel, moving,
-            prm[P_ENTRY], BAND, dt + prm[P_LATENCY],
+            prm[P_ENTRY], BAND, dt + prm[P_LATENCY], cache,
         )  # fmt: skip
         margin = worst[W_MARGIN] if worst[W_FOUND] != 0.0 else math.inf
         zeta = 1 if margin <= prm[P_ENTRY] else 0
     else:
         margin, zeta, worst = _exit_test(
             prm, p, v, refs, params, samples, s_start, s_count, clear, origin, vel, moving,
-            ids, dt, u_s, mem,
+            ids, dt, u_s, mem, cache,
         )  # fmt: skip
     near = np.zeros((0, W_SIZE))
     has_slide = False
@@ -596,18 +618,18 @@ def shared_step(
         if mem_zeta == 1:
             worst = _sticky(
                 prm, p, v, params, samples, s_start, s_count, clear, origin, vel, moving,
-                ids, mem,
+                ids, mem, cache,
             )  # fmt: skip
         else:
             worst = np.zeros(W_SIZE)
         if worst[W_FOUND] == 0.0:
             worst = worst_point(
                 prm, p, v, params, samples, s_start, s_count, clear, origin, vel, moving,
-                math.inf, FULL, 0.0,
+                math.inf, FULL, 0.0, cache,
             )  # fmt: skip
         if worst[W_FOUND] != 0.0 and shared:
             worst, near = _near(
-                prm, p, v, params, samples, s_start, s_count, clear, origin, ids, worst
+                prm, p, v, params, samples, s_start, s_count, clear, origin, ids, worst, cache
             )
     out = np.empty(O_SIZE)
     found = worst[W_FOUND] != 0.0
