@@ -106,3 +106,31 @@ def within_range(
         out_row[k] = i
         m += 1
     return m
+
+
+@kernel
+def first_per_group(
+    rows: NDArray[np.int64],
+    values: NDArray[np.float64],
+    m: int,
+    group: NDArray[np.int64],
+    out_group: NDArray[np.int64],
+    out_value: NDArray[np.float64],
+) -> int:
+    """Keep the first of ``rows[:m]`` in each group (``group[row]``, e.g. a piece's
+    obstacle), in order: returns their number ``k`` and fills ``out_group[:k]`` (the groups)
+    and ``out_value[:k]`` (their ``values``)."""
+    k = 0
+    for j in range(m):
+        gr = group[rows[j]]
+        seen = False
+        for i in range(k):
+            if out_group[i] == gr:
+                seen = True
+                break
+        if seen:
+            continue
+        out_group[k] = gr
+        out_value[k] = values[j]
+        k += 1
+    return k

@@ -446,7 +446,7 @@ class World:
 
     # -- helpers ------------------------------------------------------------------------------
 
-    def _place(self, obj: fcl.CollisionObject, p: Sequence[float]) -> None:
+    def _place(self, obj: fcl.CollisionObject, p: Sequence[float] | NDArray[np.float64]) -> None:
         if self.dim == 2:
             obj.setTranslation(np.array([p[0], p[1], 0.0]))
         else:
@@ -530,6 +530,27 @@ class World:
             return min((self._exact(pc, p) for pc in self._pieces), key=lambda c: c.distance)
         return self._from_result(self._piece_of(res.o1), d, res.nearest_points[0], p)
 
+    def clearance_distance(self, p: Sequence[float] | NDArray[np.float64]) -> float:
+        """:meth:`clearance`'s distance alone (the same float), m (``inf`` for an empty world).
+
+        Outside every piece of a world without polygon pieces the distance is FCL's value to
+        the query sphere plus its radius, read without building a :class:`Clearance`; any other
+        case (inside, a polygon or a moving piece nearest) is :meth:`clearance` itself.
+        """
+        if not self._pieces:
+            return math.inf
+        self._place(self._query, p)
+        data = fcl.DistanceData(self._dist_req, fcl.DistanceResult())
+        self._manager.distance(self._query, data, fcl.defaultDistanceCallback)
+        res = data.result
+        d = float(res.min_distance)
+        if d >= 0.0 and not self._has_polygons:
+            piece = self._piece_of(res.o1)
+            if piece.base is None and piece.ring is None:
+                return d + _QUERY_RADIUS
+        c = self.clearance(tuple(float(x) for x in p))
+        return math.inf if c is None else c.distance
+
     def nearest_distance(self, p: Sequence[float]) -> float:
         """Signed distance from ``p`` (m) to the nearest obstacle surface, m, from the
         compiled kernels over every piece (``inf`` for an empty world).
@@ -593,16 +614,7 @@ class World:
         """
         if not self._pieces:
             return []
-        idx, n = self.neighbours.candidates(p, distance, self.time)
-        q = self._q
-        q[0] = p[0]
-        q[1] = p[1]
-        q[2] = p[2] if self.dim == 3 else 0.0
-        tb = self._table
-        m = within_range(
-            q, distance, idx, n, tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
-            self._out_d, self._out_pt, self._out_row,
-        )  # fmt: skip
+        m = self.within_rows(p, distance)
         if m == 0:
             return []
         ds = self._out_d[:m].tolist()
@@ -613,6 +625,48 @@ class World:
             Clearance(d, tuple(pt), pieces[i].obstacle.id, pieces[i].piece)
             for d, pt, i in zip(ds, pts, rows, strict=True)
         ]
+
+    def within_rows(self, p: Sequence[float], distance: float) -> int:
+        """:meth:`within` as arrays: the number ``m`` of pieces in range; their distances (m),
+        nearest surface points (m) and piece-table rows are the first ``m`` entries of
+        :attr:`found_distances`, :attr:`found_points` and :attr:`found_rows` (buffers the next
+        query overwrites).
+
+        Parameters
+        ----------
+        p : sequence of float, shape (dim,)
+            Query point, m.
+        distance : float
+            Range, m (>= 0).
+        """
+        if not self._pieces:
+            return 0
+        idx, n = self.neighbours.candidates(p, distance, self.time)
+        q = self._q
+        q[0] = p[0]
+        q[1] = p[1]
+        q[2] = p[2] if self.dim == 3 else 0.0
+        tb = self._table
+        m = within_range(
+            q, distance, idx, n, tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
+            self._out_d, self._out_pt, self._out_row,
+        )  # fmt: skip
+        return int(m)
+
+    @property
+    def found_distances(self) -> NDArray[np.float64]:
+        """Distance buffer of :meth:`within_rows`, m."""
+        return self._out_d
+
+    @property
+    def found_points(self) -> NDArray[np.float64]:
+        """Nearest-point buffer of :meth:`within_rows`, shape (n, 3), m."""
+        return self._out_pt
+
+    @property
+    def found_rows(self) -> NDArray[np.int64]:
+        """Piece-row buffer of :meth:`within_rows`."""
+        return self._out_row
 
     def broad_phase(self, p: Sequence[float], distance: float) -> list[Clearance]:
         """:meth:`within` without the neighbour list or the kernel: the FCL broad phase (the

@@ -33,6 +33,7 @@ from navstack.robots.quad.layer import QuadAvoidanceLayer
 from navstack.robots.quad.plant import DesiredTranslational, PlantState, RigidBodyPlant
 from navstack.robots.quad.result import QuadResult
 from navstack.robots.quad.sensing import QuadObstacleSensor
+from navstack.robots.quad.shared import QuadSharedController
 from navstack.robots.quad.translational import (
     InputDisturbance,
     TranslationalModel,
@@ -195,6 +196,7 @@ class _Point:
     """A static goal point seen by the chapter-5 controller: the goal at rest (section 5.2)."""
 
     moving = False
+    constant = True  # the same reference at every time
 
     def __init__(self, goal: tuple[float, ...]) -> None:
         self.goal = goal
@@ -208,6 +210,7 @@ class _Moving:
     """A goal moving at constant velocity over the tick (a path-following target)."""
 
     moving = False  # the run still ends at the final goal
+    constant = True  # the same reference at every time of the tick
 
     def __init__(self, position: Array, velocity: Array) -> None:
         self.position, self.velocity = position, velocity
@@ -288,6 +291,14 @@ class QuadLoop:
         }
         self._zeta = np.zeros(n, dtype=np.int8)
         self._goal_index = np.full(n, -1, dtype=np.int32)
+        # the array path (QuadObstacleSensor.sense_rows, QuadSharedController.step_rows): the
+        # chapter-5 controller itself on a world without moving obstacles
+        self._rows_path = (
+            type(controller) is QuadSharedController
+            and type(sensor) is QuadObstacleSensor
+            and not sensor.world.motions
+        )
+        self._translational = type(plant) is TranslationalPlant
 
     def position(self, state: Any) -> tuple[float, ...]:
         return tuple(float(v) for v in self.plant.measure(state)[0])
@@ -323,17 +334,29 @@ class QuadLoop:
         centre, reach = ctrl.sensing_ball(
             p_s, v_s, t, reference, dt, self._mem, obstacle_speed=self.sensor.max_speed
         )
-        cands = self.sensor.sense(centre, reach)
-        if not all(math.isfinite(c.clearance) for c in cands):
-            return Tick(None, None, math.nan, "detection")
-        u, self._mem, info = ctrl.step(p_s, v_s, t, reference, cands, dt, self._mem)
+        if self._rows_path:
+            assert isinstance(ctrl, QuadSharedController)
+            rows, clear = self.sensor.sense_rows(centre, reach)
+            if not bool(np.all(np.isfinite(clear))):
+                return Tick(None, None, math.nan, "detection")
+            table = self.sensor.table
+            u, self._mem, info = ctrl.step_rows(
+                p_s, v_s, t, reference, table, rows, clear, centre, dt, self._mem
+            )
+            sensed: Sequence[Any] = [table.names[i] for i in rows.tolist()]
+        else:
+            cands = self.sensor.sense(centre, reach)
+            if not all(math.isfinite(c.clearance) for c in cands):
+                return Tick(None, None, math.nan, "detection")
+            u, self._mem, info = ctrl.step(p_s, v_s, t, reference, cands, dt, self._mem)
+            sensed = [c.obstacle_id for c in cands]
         if not bool(np.all(np.isfinite(u))):
             return Tick(None, None, math.nan, "command")
         clearance = self.sensor.clearance(p_b)
-        return Tick(u, (info, p_b, v_b, desired_here, p_s, v_s), clearance, sensed=cands)
+        return Tick(u, (info, p_b, v_b, desired_here, p_s, v_s), clearance, sensed=sensed)
 
     def obstacle_ids(self, tick: Tick) -> Iterable[str]:
-        return {c.obstacle_id for c in tick.sensed if c.obstacle_id}
+        return {oid for oid in tick.sensed if oid}
 
     def record(
         self,
@@ -364,8 +387,12 @@ class QuadLoop:
     def advance(self, k: int, state: Any, tick: Tick) -> Any:
         _, _, _, _, p_s, v_s = tick.info
         u = tick.command
-        desired = DesiredTranslational(position=p_s, velocity=v_s, acceleration=u)
-        state = self.plant.step(state, desired, u, self.dt, self._deltas[k])
+        if self._translational:  # it integrates u and δ only: no desired state to build
+            assert isinstance(self.plant, TranslationalPlant)
+            state = self.plant.model.step(state, u, self.dt, self._deltas[k])
+        else:
+            desired = DesiredTranslational(position=p_s, velocity=v_s, acceleration=u)
+            state = self.plant.step(state, desired, u, self.dt, self._deltas[k])
         self._m_state = self._model.step(self._m_state, u, self.dt)
         return state
 

@@ -7,6 +7,10 @@ distances from the compiled kernels) with their
 clearance (and, for a moving obstacle, its exact velocity and its region where it stands at
 the world's current time). The horizon is rounded up to a ladder of ``step`` metres so the
 world reuses a few probe objects instead of building one per tick.
+
+:meth:`QuadObstacleSensor.sense_rows` is the same query for a world without moving
+obstacles, as arrays: the candidates' obstacle rows of the sensor's :class:`RegionTable` and
+their clearances, which the controller reads without a :class:`Candidate` per obstacle.
 """
 
 from __future__ import annotations
@@ -16,9 +20,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 
+from navstack.kernels.batch import first_per_group
 from navstack.robots.quad.geometry import Region, make_region
-from navstack.robots.quad.search_kernel import shifted_params
+from navstack.robots.quad.search_kernel import R_SIZE, shifted_params
 from navstack.world.fcl_world import World
 
 
@@ -33,6 +39,45 @@ class ShiftedRegion(Region):
         self.obstacle_id = base.obstacle_id
         self.params = shifted_params(base.params, np.asarray(offset, dtype=np.float64))
         self.samples = base.samples
+
+
+@dataclass(frozen=True, eq=False)
+class RegionTable:
+    """Every obstacle's avoidance region as the controller's kernels read them, one row per
+    obstacle of the world (in ``World.obstacles`` order).
+
+    Attributes
+    ----------
+    names : tuple of str
+        Obstacle ids, shape (n,).
+    params : ndarray, shape (n, R_SIZE)
+        Region parameters (:mod:`~navstack.robots.quad.search_kernel`).
+    samples : ndarray, shape (S, 3)
+        Every region's precomputed coarse samples one after another, m.
+    starts, counts : ndarray of int64, shape (n,)
+        Each region's first row in ``samples`` and its number of rows.
+    """
+
+    names: tuple[str, ...]
+    params: NDArray[np.float64]
+    samples: NDArray[np.float64]
+    starts: NDArray[np.int64]
+    counts: NDArray[np.int64]
+
+
+def region_table(regions: Sequence[Region]) -> RegionTable:
+    """The :class:`RegionTable` of ``regions``, in order."""
+    n = len(regions)
+    counts = np.array([len(r.samples) for r in regions], dtype=np.int64)
+    starts = np.zeros(n, dtype=np.int64)
+    if n > 1:
+        np.cumsum(counts[:-1], out=starts[1:])
+    parts = [np.asarray(r.samples, dtype=np.float64).reshape(-1, 3) for r in regions]
+    samples = np.ascontiguousarray(np.concatenate(parts)) if n else np.zeros((0, 3))
+    params = np.ascontiguousarray(
+        np.stack([r.params for r in regions]) if n else np.zeros((0, R_SIZE)), dtype=np.float64
+    )
+    return RegionTable(tuple(r.obstacle_id for r in regions), params, samples, starts, counts)
 
 
 _ZERO3 = np.zeros(3)
@@ -88,6 +133,14 @@ class QuadObstacleSensor:
         self.r = r
         self.step = step
         self.regions = {ob.id: make_region(ob, r) for ob in world.obstacles}
+        self.table = region_table([self.regions[ob.id] for ob in world.obstacles])
+        index = {ob.id: i for i, ob in enumerate(world.obstacles)}
+        n = world.num_pieces
+        self._piece_obstacle = np.array(
+            [index[world.piece_key(i)[0]] for i in range(n)], dtype=np.int64
+        )
+        self._rows = np.zeros(max(n, 1), dtype=np.int64)
+        self._clear = np.zeros(max(n, 1))
 
     def sense(self, position: Sequence[float] | np.ndarray, horizon: float) -> list[Candidate]:
         """Obstacles whose surface is within ``horizon`` (m) of ``position`` (shape (3,), m)."""
@@ -109,6 +162,24 @@ class QuadObstacleSensor:
                 seen[oid] = Candidate(self.regions[oid], c.distance, origin, obstacle_id=oid)
         return list(seen.values())
 
+    def sense_rows(
+        self, position: NDArray[np.float64], horizon: float
+    ) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        """:meth:`sense` as arrays, for a world without moving obstacles: the candidates'
+        rows of :attr:`table` (shape (k,), nearest first, each obstacle once at its nearest
+        piece) and their clearances from ``position`` (shape (k,), m), the same values as
+        :meth:`sense`'s. ``position``: shape (3,), m; ``horizon``: m."""
+        if self.world.motions:
+            raise ValueError("sense_rows needs a world without moving obstacles; use sense")
+        h = self.step * math.ceil(max(horizon, self.step) / self.step)
+        world = self.world
+        m = world.within_rows((float(position[0]), float(position[1]), float(position[2])), h)
+        k = first_per_group(
+            world.found_rows, world.found_distances, m, self._piece_obstacle, self._rows,
+            self._clear,
+        )  # fmt: skip
+        return self._rows[:k].copy(), self._clear[:k].copy()
+
     @property
     def max_speed(self) -> float:
         """Largest speed of any obstacle of the world, m/s (0: all static)."""
@@ -120,5 +191,4 @@ class QuadObstacleSensor:
 
     def clearance(self, position: np.ndarray) -> float:
         """True distance from ``position`` to the nearest obstacle surface, m (inf if none)."""
-        c = self.world.clearance(tuple(float(x) for x in position))
-        return math.inf if c is None else c.distance
+        return self.world.clearance_distance(position)

@@ -77,7 +77,7 @@ from navstack.robots.quad.geometry import ClosestPoint, Region
 from navstack.robots.quad.laws import QuadAvoidanceConfig, Reference, ReferenceSource
 from navstack.robots.quad.laws_kernel import cutoff
 from navstack.robots.quad.search_kernel import R_SIZE
-from navstack.robots.quad.sensing import Candidate
+from navstack.robots.quad.sensing import Candidate, RegionTable
 from navstack.robots.quad.shared_kernel import ROW_DEPTH, ROW_PRECISION, TIE
 from navstack.robots.quad.translational import TranslationalConfig, TranslationalModel
 
@@ -331,6 +331,8 @@ class QuadSharedController:
         self._packed_key: tuple[int, ...] = ()
         self._packed: tuple[Array, Array, IntArray, IntArray, IntArray] | None = None
         self._packed_regions: list[Region] = []
+        self._keyed: RegionTable | None = None
+        self._keys: IntArray = _NO_INT
 
     def initial_memory(self) -> QuadMemory:
         """Memory at the start of a run (tracking)."""
@@ -474,16 +476,8 @@ class QuadSharedController:
         info : QuadControlInfo
             Diagnostics.
         """
-        sw = self.config.switch
         ref = reference(t)
-        if sw.kind == "lookahead" and memory.zeta == 1:  # the exit test's look-ahead
-            tau = self._exit_tau
-            refs = np.stack(
-                [reference_row(ref)]
-                + [reference_row(reference(t + dt + j * tau)) for j in range(sw.exit_steps)]
-            )
-        else:
-            refs = reference_row(ref)[None, :]
+        refs = self._refs(reference, ref, t, dt, memory)
         k = len(candidates)
         if k:
             params, samples, starts, counts, ids = self._regions(candidates)
@@ -514,9 +508,116 @@ class QuadSharedController:
             ids,
             self._memory_array(memory),
         )
-        zeta = int(out[K.O_ZETA])
         cand = int(out[K.O_CAND])
         oid = candidates[cand].region.obstacle_id if cand >= 0 else ""
+        return self._unpack(out, new, oid, ref, k, t, memory)
+
+    def step_rows(
+        self,
+        position: Array,
+        velocity: Array,
+        t: float,
+        reference: ReferenceSource,
+        table: RegionTable,
+        rows: IntArray,
+        clear: Array,
+        origin: Array,
+        dt: float,
+        memory: QuadMemory,
+    ) -> tuple[Array, QuadMemory, QuadControlInfo]:
+        """:meth:`step` with the candidates as rows of the sensor's region table (static
+        obstacles only: :meth:`~navstack.robots.quad.sensing.QuadObstacleSensor.sense_rows`):
+        the same kernel on the same values, without a :class:`Candidate` per obstacle.
+
+        Parameters
+        ----------
+        position, velocity, t, reference, dt, memory
+            As :meth:`step`.
+        table : RegionTable
+            Every obstacle's region.
+        rows : ndarray of int64, shape (k,)
+            The candidates' rows of ``table``, nearest first.
+        clear : ndarray, shape (k,)
+            Their clearances from ``origin``, m.
+        origin : ndarray, shape (3,)
+            Where they were sensed from, m.
+        """
+        ref = reference(t)
+        refs = self._refs(reference, ref, t, dt, memory)
+        k = int(rows.shape[0])
+        if k:
+            keys = self._table_keys(table)
+            params = table.params[rows]
+            samples = table.samples
+            starts = table.starts[rows]
+            counts = table.counts[rows]
+            ids = keys[rows]
+            vel = np.zeros((k, 3))
+            moving = np.zeros(k, dtype=np.bool_)
+            origin = np.asarray(origin, dtype=np.float64)
+        else:
+            params, samples, starts, counts = _NO_PARAMS, _NO_POINTS, _NO_INT, _NO_INT
+            clear, origin, vel = np.zeros(0), np.zeros(3), _NO_POINTS
+            moving, ids = np.zeros(0, dtype=np.bool_), _NO_INT
+        out, new = K.shared_step(
+            self.params,
+            np.asarray(position, dtype=np.float64),
+            np.asarray(velocity, dtype=np.float64),
+            float(t),
+            float(dt),
+            refs,
+            bool(reference.moving),
+            params,
+            samples,
+            starts,
+            counts,
+            clear,
+            origin,
+            vel,
+            moving,
+            ids,
+            self._memory_array(memory),
+        )
+        cand = int(out[K.O_CAND])
+        oid = table.names[int(rows[cand])] if cand >= 0 else ""
+        return self._unpack(out, new, oid, ref, k, t, memory)
+
+    def _table_keys(self, table: RegionTable) -> IntArray:
+        """The obstacle keys of a region table's rows (interned once per table)."""
+        if self._keyed is not table:
+            self._keys = np.array([self._key(n) for n in table.names], dtype=np.int64)
+            self._keyed = table
+        return self._keys
+
+    def _refs(
+        self, reference: ReferenceSource, ref: Reference, t: float, dt: float, memory: QuadMemory
+    ) -> Array:
+        """The reference rows of :func:`~navstack.robots.quad.shared_kernel.shared_step`: at
+        ``t`` and, for the exit test, at its look-ahead times (one row repeated for a
+        reference that is the same at every time, ``constant``)."""
+        sw = self.config.switch
+        if sw.kind == "lookahead" and memory.zeta == 1:  # the exit test's look-ahead
+            row = reference_row(ref)
+            if getattr(reference, "constant", False):
+                return np.tile(row, (sw.exit_steps + 1, 1))
+            tau = self._exit_tau
+            return np.stack(
+                [row] + [reference_row(reference(t + dt + j * tau)) for j in range(sw.exit_steps)]
+            )
+        return reference_row(ref)[None, :]
+
+    def _unpack(
+        self,
+        out: Array,
+        new: Array,
+        oid: str,
+        ref: Reference,
+        k: int,
+        t: float,
+        memory: QuadMemory,
+    ) -> tuple[Array, QuadMemory, QuadControlInfo]:
+        """The kernel's outputs and memory as ``(u, memory, info)``."""
+        zeta = int(out[K.O_ZETA])
         p_n = out[K.O_PN : K.O_PN + 3].copy()
         info = QuadControlInfo(
             zeta=zeta,
