@@ -5,9 +5,11 @@ laid between (0, 0, 5) and (60, 60, 5); the translational model flies it under t
 shared controller (preset ``thesis_sim``, 100 Hz). Reported per N:
 
 - closed-loop CPU per tick (median of ``--repeats``) and its split, timed inside one more
-  closed loop so the parts add up: sense (``QuadObstacleSensor.sense`` and ``set_time``),
-  control (the rest of ``QuadLoop.tick``: sensing ball, switch, p_n search, laws), the
-  clearance query for the metrics, record, integrate, and the rest (goal, exit checks);
+  closed loop so the parts add up: sense and control (the one kernel call per tick,
+  ``tick_kernel.sense_and_control``: sensing ball, candidate pieces, switch, p_n search,
+  laws), the sensing neighbour list's refreshes (FCL's broad phase), the rest of
+  ``QuadLoop.tick`` (its Python: reference rows, memory, outputs), the clearance query for
+  the metrics (FCL), record, integrate, and the rest (the one loop: goal, exit checks);
 - ticks near an obstacle (at least one candidate searched) and ticks in avoidance;
 - one FCL broad-phase distance query (``World.clearance``) at the visited positions, and the
   ratio tick / query, so the figures compare across machines;
@@ -35,6 +37,7 @@ from dataclasses import replace
 import numpy as np
 from cpu_timing import per_call, timed
 
+from navstack.robots.quad import tick_kernel
 from navstack.robots.quad.laws import QuadAvoidanceConfig, StaticGoal
 from navstack.robots.quad.loop import QuadLoop, QuadSimConfig, TranslationalPlant, simulate_quad
 from navstack.robots.quad.result import QuadResult
@@ -123,8 +126,8 @@ def measure(n: int, repeats: int) -> None:
     # split of a tick, timed inside one more closed loop so that the parts add up
     spent: dict[str, float] = {}
     with (
-        timed(QuadObstacleSensor, "sense", spent),
-        timed(QuadObstacleSensor, "set_time", spent),
+        timed(tick_kernel, "sense_and_control", spent),
+        timed(world.neighbours, "refresh", spent),  # the sensing list only
         timed(QuadObstacleSensor, "clearance", spent),
         timed(QuadLoop, "tick", spent),
         timed(QuadLoop, "record", spent),
@@ -132,10 +135,12 @@ def measure(n: int, repeats: int) -> None:
     ):
         res_t, total = closed_loop(spec, run, world)
     ticks = res_t.ticks
-    sense = spent["sense"] + spent["set_time"]
+    kernel = spent.get("sense_and_control", 0.0)
+    refresh = spent.get("refresh", 0.0)
     parts = {
-        "sense": sense,
-        "control": spent["tick"] - sense - spent["clearance"],
+        "sense+control kernel": kernel,
+        "neighbour refresh": refresh,
+        "tick wrapper": spent["tick"] - kernel - refresh - spent["clearance"],
         "clearance query": spent["clearance"],
         "record": spent["record"],
         "integrate": spent["advance"],

@@ -699,3 +699,16 @@ def test_a_changed_report_cell_fails_its_check(tmp_path: Path) -> None:
     cells = [cell(check.report, row, check.column) for row in check.rows]
     moved = check.quote.format(check.write([str(number(cells[0]) - 0.01)]))
     assert _flat(moved) not in _flat((ROOT / check.readme).read_text(encoding="utf-8"))
+
+
+def test_the_readme_quad_tick_costs_are_the_benchmarks() -> None:
+    """The Speed paragraph's quad-rotor tick costs are ``benchmarks/results/quad_tick.txt``'s
+    (rounded to whole microseconds)."""
+    result = (ROOT / "benchmarks" / "results" / "quad_tick.txt").read_text(encoding="utf-8")
+    costs = [
+        round(float(x)) for x in re.findall(r"^\s+([0-9.]+) us CPU per tick", result, re.MULTILINE)
+    ]
+    assert len(costs) == 3, "quad_tick.txt should hold the ticks at 1, 10 and 100 obstacles"
+    text = " ".join((ROOT / README).read_text(encoding="utf-8").split())
+    quoted = "{} / {} / {} µs per closed-loop tick at 1 / 10 / 100 obstacles".format(*costs)
+    assert quoted in text, f"README should say {quoted!r}"

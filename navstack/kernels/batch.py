@@ -134,3 +134,32 @@ def first_per_group(
         out_value[k] = values[j]
         k += 1
     return k
+
+
+@kernel
+def nearest_two(
+    q: NDArray[np.float64],
+    idx: NDArray[np.int64],
+    n: int,
+    kind: NDArray[np.int64],
+    param: NDArray[np.float64],
+    ring: NDArray[np.int64],
+    verts: NDArray[np.float64],
+    offset: NDArray[np.float64],
+) -> tuple[int, float, float]:
+    """The nearest of the candidates ``idx[:n]`` to ``q`` (shape (3,), m): ``(row, d1, d2)``,
+    its piece row (-1 if none) and signed distance and the second-smallest distance (m;
+    ``inf`` where there is none) (:func:`piece_distance`)."""
+    row = -1
+    d1 = np.inf
+    d2 = np.inf
+    for j in range(n):
+        i = idx[j]
+        d, _, _, _ = piece_distance(q, i, kind, param, ring, verts, offset)
+        if d < d1:
+            d2 = d1
+            d1 = d
+            row = i
+        elif d < d2:
+            d2 = d
+    return row, d1, d2

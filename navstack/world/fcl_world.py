@@ -37,11 +37,11 @@ import shapely
 from numpy.typing import NDArray
 from shapely.geometry import Point as ShapelyPoint
 
-from navstack.kernels.batch import distances, within_range
+from navstack.kernels.batch import distances, nearest_two, within_range
 from navstack.world.checks import check_number, check_point, check_world
 from navstack.world.convex import Ring, convex_pieces
 from navstack.world.motion import Motion
-from navstack.world.neighbours import DEFAULT_SKIN, NeighbourList
+from navstack.world.neighbours import DEFAULT_SKIN, SLACK, NeighbourList
 from navstack.world.piece_table import PieceTable, build_piece_table
 from navstack.world.shapes import Box, Circle, Obstacle, Polygon, Sphere
 from navstack.world.spec import MapSpec
@@ -51,6 +51,11 @@ SLAB = 10.0
 
 _QUERY_RADIUS = 1e-3
 """Radius of the small sphere used as a point query, m (added back to every distance)."""
+
+NEAREST_GAP = 1e-9
+"""How much nearer than every other piece the compiled distances must put a piece for
+:meth:`World.clearance_distance` to measure it alone with FCL, m (the kernels agree with
+FCL to ~1e-14 m)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -319,6 +324,9 @@ class World:
         """Every piece-table row, shape (n,) (an index list for the batch kernels)."""
         self.neighbours = NeighbourList(self._broad, n, self.max_speed, DEFAULT_SKIN)
         """The neighbour list :meth:`within` draws its candidate pieces from."""
+        self.nearest_list = NeighbourList(self._broad, n, self.max_speed, DEFAULT_SKIN)
+        """The neighbour list :meth:`clearance_distance` draws the nearest piece from (its
+        range: the last clearance it measured)."""
         # mgr.update() refits every object (~2.5 us at 10 objects, ~22 us at 1000), one
         # update(obj) costs ~2 us: refit the whole tree only when few objects are static
         self._bulk_update = len(self._moving) > 1 and 8 * len(self._moving) >= len(self._pieces)
@@ -536,9 +544,42 @@ class World:
         Outside every piece of a world without polygon pieces the distance is FCL's value to
         the query sphere plus its radius, read without building a :class:`Clearance`; any other
         case (inside, a polygon or a moving piece nearest) is :meth:`clearance` itself.
+
+        FCL's broad phase returns the narrow-phase distance of the nearest piece, so when the
+        nearest piece is known that one ``fcl.distance`` gives the same float (the same call,
+        in the same argument order, that the manager's callback makes). It is known when the
+        compiled distances (within 1e-14 m of FCL's, ``tests/kernels``) over the candidates
+        of :attr:`nearest_list` find one nearer than the rest by more than
+        :data:`NEAREST_GAP`, outside the query sphere by more than that, and the list covers
+        every piece that near (its skin test, ``world/neighbours.py``). Otherwise the manager
+        is asked, and the list is refreshed at ``p`` with the distance it gave as its range.
         """
         if not self._pieces:
             return math.inf
+        nbl = self.nearest_list
+        o = nbl.origin
+        simple = not self._has_polygons and self.dim == 3
+        if o is not None and simple:
+            q = self._q
+            q[0], q[1], q[2] = p[0], p[1], p[2]
+            tb = self._table
+            row, d1, d2 = nearest_two(
+                q, nbl.indices, nbl.count, tb.kind, tb.param, tb.ring, tb.verts, tb.offset
+            )
+            reach = d1 + NEAREST_GAP + math.dist(o, (q[0], q[1], q[2]))
+            reach += nbl.max_speed * abs(self.time - nbl.time)
+            if (
+                row >= 0
+                and d1 > _QUERY_RADIUS + NEAREST_GAP
+                and d2 - d1 > NEAREST_GAP
+                and reach <= nbl.radius - SLACK
+            ):
+                piece = self._pieces[row]
+                if piece.base is None and piece.ring is None:
+                    self._place(self._query, p)
+                    res = fcl.DistanceResult()
+                    fcl.distance(piece.obj, self._query, self._dist_req, res)
+                    return float(res.min_distance) + _QUERY_RADIUS
         self._place(self._query, p)
         data = fcl.DistanceData(self._dist_req, fcl.DistanceResult())
         self._manager.distance(self._query, data, fcl.defaultDistanceCallback)
@@ -547,6 +588,10 @@ class World:
         if d >= 0.0 and not self._has_polygons:
             piece = self._piece_of(res.o1)
             if piece.base is None and piece.ring is None:
+                if simple:
+                    nbl.refresh(
+                        (float(p[0]), float(p[1]), float(p[2])), d + 2.0 * NEAREST_GAP, self.time
+                    )
                 return d + _QUERY_RADIUS
         c = self.clearance(tuple(float(x) for x in p))
         return math.inf if c is None else c.distance

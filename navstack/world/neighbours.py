@@ -87,6 +87,11 @@ class NeighbourList:
         return self._radius
 
     @property
+    def time(self) -> float:
+        """Time of the last refresh, s."""
+        return self._time
+
+    @property
     def count(self) -> int:
         """Number of candidates of the last refresh."""
         return self._n

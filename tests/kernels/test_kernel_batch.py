@@ -5,7 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from navstack.kernels.batch import distances, piece_distance, within_range
+from navstack.kernels.batch import (
+    distances,
+    first_per_group,
+    nearest_two,
+    piece_distance,
+    within_range,
+)
 from navstack.world import Box, Circle, Polygon, Sphere, World, signed_distance
 from navstack.world.fcl_world import translated
 from navstack.world.motion import ConstantVelocity
@@ -113,3 +119,39 @@ def test_unknown_kind_gives_nan() -> None:
     kind[0] = 99
     d, *_ = piece_distance(np.zeros(3), 0, kind, tb.param, tb.ring, tb.verts, tb.offset)
     assert np.isnan(d)
+
+
+def test_first_per_group_keeps_each_groups_first_row_in_order() -> None:
+    rows = np.array([4, 1, 3, 0, 2, 5], dtype=np.int64)
+    values = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    group = np.array([0, 1, 1, 2, 0, 2], dtype=np.int64)  # group of each row
+    out_g = np.full(6, -1, dtype=np.int64)
+    out_v = np.full(6, np.nan)
+    k = first_per_group(rows, values, 6, group, out_g, out_v)
+    # rows 4 (group 0), 1 (group 1), 3 (group 2), then 0, 2 and 5 of groups already seen
+    assert k == 3
+    assert out_g[:3].tolist() == [0, 1, 2]
+    assert out_v[:3].tolist() == [0.1, 0.2, 0.3]
+    assert first_per_group(rows, values, 0, group, out_g, out_v) == 0
+
+
+def test_nearest_two_is_the_smallest_and_second_smallest_piece_distance() -> None:
+    w = _world_2d()
+    tb = w._table
+    rng = np.random.default_rng(9)
+    n = w.num_pieces
+    for _ in range(300):
+        q = np.array([*rng.uniform(-8.0, 8.0, 2), 0.0])
+        idx = rng.permutation(n).astype(np.int64)
+        k = int(rng.integers(0, n + 1))
+        row, d1, d2 = nearest_two(q, idx, k, tb.kind, tb.param, tb.ring, tb.verts, tb.offset)
+        ds = sorted(
+            (piece_distance(q, int(i), tb.kind, tb.param, tb.ring, tb.verts, tb.offset)[0], i)
+            for i in idx[:k]
+        )
+        if k == 0:
+            assert (row, d1, d2) == (-1, np.inf, np.inf)
+            continue
+        assert d1 == ds[0][0]
+        assert piece_distance(q, row, tb.kind, tb.param, tb.ring, tb.verts, tb.offset)[0] == d1
+        assert d2 == (ds[1][0] if k > 1 else np.inf)

@@ -22,12 +22,13 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import Any, Literal, Protocol, TypeVar
+from typing import Any, Literal, Protocol, TypeVar, cast
 
 import numpy as np
 from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
+from navstack.robots.quad import shared_kernel, tick_kernel
 from navstack.robots.quad.laws import Reference, ReferenceSource, StaticGoal
 from navstack.robots.quad.layer import QuadAvoidanceLayer
 from navstack.robots.quad.plant import DesiredTranslational, PlantState, RigidBodyPlant
@@ -41,6 +42,7 @@ from navstack.robots.quad.translational import (
 )
 from navstack.sim.loop import GoalSource, MovingGoal, Outcome, SimConfig, Simulation, Tick
 from navstack.sim.status import ExitStatus
+from navstack.world.neighbours import SLACK
 
 Array = NDArray[np.float64]
 S = TypeVar("S")
@@ -291,21 +293,32 @@ class QuadLoop:
         }
         self._zeta = np.zeros(n, dtype=np.int8)
         self._goal_index = np.full(n, -1, dtype=np.int32)
-        # the array path (QuadObstacleSensor.sense_rows, QuadSharedController.step_rows): the
-        # chapter-5 controller itself on a world without moving obstacles
-        self._rows_path = (
+        # the compiled sense-and-control step (tick_kernel): the chapter-5 controller itself
+        # and the sensor itself on a world of pieces without moving obstacles
+        self._compiled = (
             type(controller) is QuadSharedController
             and type(sensor) is QuadObstacleSensor
             and not sensor.world.motions
+            and sensor.world.num_pieces > 0
         )
         self._translational = type(plant) is TranslationalPlant
+        if self._compiled:
+            assert isinstance(controller, QuadSharedController)
+            self._mem_row = shared_kernel.initial_memory()
+            self._keys = controller.table_keys(sensor.table)
+            self._nb = np.zeros(tick_kernel.N_SIZE)
+            self._nb_seen = -1  # refresh count the neighbour state was read at
+            n_pieces = sensor.world.num_pieces
+            self._rows = np.zeros(n_pieces, dtype=np.int64)
+            self._clear = np.zeros(n_pieces)
+            self._centre = np.zeros(3)
 
     def position(self, state: Any) -> tuple[float, ...]:
-        return tuple(float(v) for v in self.plant.measure(state)[0])
+        return tuple(self.plant.measure(state)[0].tolist())
 
     def is_finite(self, state: Any) -> bool:
         p, v = self.plant.measure(state)
-        return bool(np.all(np.isfinite(p)) and np.all(np.isfinite(v)))
+        return all(map(math.isfinite, p.tolist() + v.tolist()))
 
     def _reference(self, source: GoalSource, goal: tuple[float, ...]) -> ReferenceSource:
         if isinstance(source, TargetGoal):
@@ -331,31 +344,91 @@ class QuadLoop:
         p_s, v_s = self._m_state.position, self._m_state.velocity
         ctrl, dt = self.controller, self.dt
         self.sensor.set_time(t)  # moving obstacles to where they stand at this tick
+        if self._compiled:
+            return self._compiled_tick(t, reference, p_b, v_b, desired_here, p_s, v_s)
         centre, reach = ctrl.sensing_ball(
             p_s, v_s, t, reference, dt, self._mem, obstacle_speed=self.sensor.max_speed
         )
-        if self._rows_path:
-            assert isinstance(ctrl, QuadSharedController)
-            rows, clear = self.sensor.sense_rows(centre, reach)
-            if not bool(np.all(np.isfinite(clear))):
-                return Tick(None, None, math.nan, "detection")
-            table = self.sensor.table
-            u, self._mem, info = ctrl.step_rows(
-                p_s, v_s, t, reference, table, rows, clear, centre, dt, self._mem
-            )
-            sensed: Sequence[Any] = [table.names[i] for i in rows.tolist()]
-        else:
-            cands = self.sensor.sense(centre, reach)
-            if not all(math.isfinite(c.clearance) for c in cands):
-                return Tick(None, None, math.nan, "detection")
-            u, self._mem, info = ctrl.step(p_s, v_s, t, reference, cands, dt, self._mem)
-            sensed = [c.obstacle_id for c in cands]
+        cands = self.sensor.sense(centre, reach)
+        if not all(math.isfinite(c.clearance) for c in cands):
+            return Tick(None, None, math.nan, "detection")
+        u, self._mem, info = ctrl.step(p_s, v_s, t, reference, cands, dt, self._mem)
         if not bool(np.all(np.isfinite(u))):
             return Tick(None, None, math.nan, "command")
         clearance = self.sensor.clearance(p_b)
+        sensed = [c.obstacle_id for c in cands]
         return Tick(u, (info, p_b, v_b, desired_here, p_s, v_s), clearance, sensed=sensed)
 
+    def _neighbour_state(self) -> Array:
+        """The neighbour list's state as :func:`~navstack.robots.quad.tick_kernel.
+        sense_and_control` reads it (re-read after every refresh, whoever ran it)."""
+        nbl = self.sensor.world.neighbours
+        if nbl.refreshes != self._nb_seen:
+            nb = self._nb
+            o = nbl.origin
+            nb[tick_kernel.N_VALID] = 0.0 if o is None else 1.0
+            if o is not None:
+                nb[tick_kernel.N_ORIGIN : tick_kernel.N_ORIGIN + 3] = o
+            nb[tick_kernel.N_RADIUS] = nbl.radius
+            nb[tick_kernel.N_TIME] = nbl.time
+            nb[tick_kernel.N_SPEED] = nbl.max_speed
+            nb[tick_kernel.N_SLACK] = SLACK
+            nb[tick_kernel.N_COUNT] = nbl.count
+            self._nb_seen = nbl.refreshes
+        return self._nb
+
+    def _compiled_tick(
+        self,
+        t: float,
+        reference: ReferenceSource,
+        p_b: Array,
+        v_b: Array,
+        desired_here: Array,
+        p_s: Array,
+        v_s: Array,
+    ) -> Tick:
+        """Sense and control in one kernel call (:mod:`~navstack.robots.quad.tick_kernel`),
+        the neighbour list refreshed by FCL's broad phase when the kernel asks for it."""
+        ctrl = self.controller
+        assert isinstance(ctrl, QuadSharedController)
+        world = self.sensor.world
+        ref = reference(t)
+        zeta = int(self._mem_row[shared_kernel.M_ZETA])
+        refs = ctrl.reference_rows(reference, ref, t, self.dt, zeta)
+        tb = world.piece_table
+        table = self.sensor.table
+        moving = bool(reference.moving)
+        out = np.empty(shared_kernel.O_SIZE)  # recorded from the tick's info: one per tick
+        mem = self._mem_row.copy()  # written in place when the tick is done
+        centre = self._centre
+        for _ in range(2):  # at most one refresh
+            status, h, k = tick_kernel.sense_and_control(
+                ctrl.params, p_s, v_s, t, self.dt, refs, moving, mem,
+                self.sensor.step, self._neighbour_state(), world.neighbours.indices,
+                tb.kind, tb.param, tb.ring, tb.verts, tb.offset, world.found_distances,
+                world.found_points, world.found_rows, self.sensor.piece_obstacle,
+                table.params, table.samples, table.starts, table.counts, self._keys,
+                self._rows, self._clear, centre, out,
+            )  # fmt: skip
+            if status != tick_kernel.NEEDS_REFRESH:
+                break
+            world.neighbours.refresh(
+                (float(centre[0]), float(centre[1]), float(centre[2])), h, world.time
+            )
+        if status == tick_kernel.NONFINITE_DETECTION:
+            return Tick(None, None, math.nan, "detection")
+        u = out[shared_kernel.O_U : shared_kernel.O_U + 3].copy()
+        if not (math.isfinite(u[0]) and math.isfinite(u[1]) and math.isfinite(u[2])):
+            return Tick(None, None, math.nan, "command")
+        self._mem_row = mem
+        clearance = self.sensor.clearance(p_b)
+        info = (out, p_b, v_b, desired_here, p_s, v_s, ref)
+        return Tick(u, info, clearance, sensed=cast(Sequence[Any], self._rows[:k].copy()))
+
     def obstacle_ids(self, tick: Tick) -> Iterable[str]:
+        if self._compiled:
+            names = self.sensor.table.names
+            return {names[i] for i in tick.sensed if names[i]}
         return {oid for oid in tick.sensed if oid}
 
     def record(
@@ -368,24 +441,33 @@ class QuadLoop:
         goal_distance: float,
         goal_index: int,
     ) -> None:
-        info, p_b, v_b, desired_here, _, _ = tick.info
         rec = self._rec
+        if self._compiled:  # the kernel's outputs (shared_kernel.O_* layout)
+            out, p_b, v_b, desired_here, _, _, ref = tick.info
+            rec["margin"][k] = out[shared_kernel.O_MARGIN]
+            rec["p_n"][k] = out[shared_kernel.O_PN : shared_kernel.O_PN + 3]
+            rec["lyapunov"][k] = out[shared_kernel.O_V]
+            rec["error"][k] = out[shared_kernel.O_ERROR : shared_kernel.O_ERROR + 6]
+            rec["reference"][k] = ref.position
+            self._zeta[k] = int(out[shared_kernel.O_ZETA])
+        else:
+            info, p_b, v_b, desired_here, _, _ = tick.info
+            rec["margin"][k] = info.margin
+            rec["p_n"][k] = info.p_n
+            rec["lyapunov"][k] = info.lyapunov
+            rec["error"][k] = info.error
+            rec["reference"][k] = info.reference.position
+            self._zeta[k] = info.zeta
         rec["t"][k] = t
         rec["position"][k] = p_b
         rec["velocity"][k] = v_b
         rec["desired"][k] = desired_here
         rec["command"][k] = tick.command
-        rec["margin"][k] = info.margin
-        rec["p_n"][k] = info.p_n
-        rec["lyapunov"][k] = info.lyapunov
-        rec["error"][k] = info.error
-        rec["reference"][k] = info.reference.position
         rec["clearance"][k] = tick.clearance
-        self._zeta[k] = info.zeta
         self._goal_index[k] = goal_index
 
     def advance(self, k: int, state: Any, tick: Tick) -> Any:
-        _, _, _, _, p_s, v_s = tick.info
+        p_s, v_s = tick.info[4], tick.info[5]
         u = tick.command
         if self._translational:  # it integrates u and δ only: no desired state to build
             assert isinstance(self.plant, TranslationalPlant)

@@ -8,9 +8,10 @@ clearance (and, for a moving obstacle, its exact velocity and its region where i
 the world's current time). The horizon is rounded up to a ladder of ``step`` metres so the
 world reuses a few probe objects instead of building one per tick.
 
-:meth:`QuadObstacleSensor.sense_rows` is the same query for a world without moving
-obstacles, as arrays: the candidates' obstacle rows of the sensor's :class:`RegionTable` and
-their clearances, which the controller reads without a :class:`Candidate` per obstacle.
+:attr:`QuadObstacleSensor.table` holds every region as the kernels read them
+(:class:`RegionTable`) and :attr:`QuadObstacleSensor.piece_obstacle` each piece's row in it:
+the compiled tick (:mod:`~navstack.robots.quad.tick_kernel`) senses on them without a
+:class:`Candidate` per obstacle.
 """
 
 from __future__ import annotations
@@ -22,7 +23,6 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from navstack.kernels.batch import first_per_group
 from navstack.robots.quad.geometry import Region, make_region
 from navstack.robots.quad.search_kernel import R_SIZE, shifted_params
 from navstack.world.fcl_world import World
@@ -136,11 +136,10 @@ class QuadObstacleSensor:
         self.table = region_table([self.regions[ob.id] for ob in world.obstacles])
         index = {ob.id: i for i, ob in enumerate(world.obstacles)}
         n = world.num_pieces
-        self._piece_obstacle = np.array(
+        self.piece_obstacle = np.array(
             [index[world.piece_key(i)[0]] for i in range(n)], dtype=np.int64
         )
-        self._rows = np.zeros(max(n, 1), dtype=np.int64)
-        self._clear = np.zeros(max(n, 1))
+        """Row of :attr:`table` of each piece of the world's piece table."""
 
     def sense(self, position: Sequence[float] | np.ndarray, horizon: float) -> list[Candidate]:
         """Obstacles whose surface is within ``horizon`` (m) of ``position`` (shape (3,), m)."""
@@ -161,24 +160,6 @@ class QuadObstacleSensor:
             else:
                 seen[oid] = Candidate(self.regions[oid], c.distance, origin, obstacle_id=oid)
         return list(seen.values())
-
-    def sense_rows(
-        self, position: NDArray[np.float64], horizon: float
-    ) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
-        """:meth:`sense` as arrays, for a world without moving obstacles: the candidates'
-        rows of :attr:`table` (shape (k,), nearest first, each obstacle once at its nearest
-        piece) and their clearances from ``position`` (shape (k,), m), the same values as
-        :meth:`sense`'s. ``position``: shape (3,), m; ``horizon``: m."""
-        if self.world.motions:
-            raise ValueError("sense_rows needs a world without moving obstacles; use sense")
-        h = self.step * math.ceil(max(horizon, self.step) / self.step)
-        world = self.world
-        m = world.within_rows((float(position[0]), float(position[1]), float(position[2])), h)
-        k = first_per_group(
-            world.found_rows, world.found_distances, m, self._piece_obstacle, self._rows,
-            self._clear,
-        )  # fmt: skip
-        return self._rows[:k].copy(), self._clear[:k].copy()
 
     @property
     def max_speed(self) -> float:

@@ -477,7 +477,7 @@ class QuadSharedController:
             Diagnostics.
         """
         ref = reference(t)
-        refs = self._refs(reference, ref, t, dt, memory)
+        refs = self.reference_rows(reference, ref, t, dt, memory.zeta)
         k = len(candidates)
         if k:
             params, samples, starts, counts, ids = self._regions(candidates)
@@ -512,94 +512,28 @@ class QuadSharedController:
         oid = candidates[cand].region.obstacle_id if cand >= 0 else ""
         return self._unpack(out, new, oid, ref, k, t, memory)
 
-    def step_rows(
-        self,
-        position: Array,
-        velocity: Array,
-        t: float,
-        reference: ReferenceSource,
-        table: RegionTable,
-        rows: IntArray,
-        clear: Array,
-        origin: Array,
-        dt: float,
-        memory: QuadMemory,
-    ) -> tuple[Array, QuadMemory, QuadControlInfo]:
-        """:meth:`step` with the candidates as rows of the sensor's region table (static
-        obstacles only: :meth:`~navstack.robots.quad.sensing.QuadObstacleSensor.sense_rows`):
-        the same kernel on the same values, without a :class:`Candidate` per obstacle.
-
-        Parameters
-        ----------
-        position, velocity, t, reference, dt, memory
-            As :meth:`step`.
-        table : RegionTable
-            Every obstacle's region.
-        rows : ndarray of int64, shape (k,)
-            The candidates' rows of ``table``, nearest first.
-        clear : ndarray, shape (k,)
-            Their clearances from ``origin``, m.
-        origin : ndarray, shape (3,)
-            Where they were sensed from, m.
-        """
-        ref = reference(t)
-        refs = self._refs(reference, ref, t, dt, memory)
-        k = int(rows.shape[0])
-        if k:
-            keys = self._table_keys(table)
-            params = table.params[rows]
-            samples = table.samples
-            starts = table.starts[rows]
-            counts = table.counts[rows]
-            ids = keys[rows]
-            vel = np.zeros((k, 3))
-            moving = np.zeros(k, dtype=np.bool_)
-            origin = np.asarray(origin, dtype=np.float64)
-        else:
-            params, samples, starts, counts = _NO_PARAMS, _NO_POINTS, _NO_INT, _NO_INT
-            clear, origin, vel = np.zeros(0), np.zeros(3), _NO_POINTS
-            moving, ids = np.zeros(0, dtype=np.bool_), _NO_INT
-        out, new = K.shared_step(
-            self.params,
-            np.asarray(position, dtype=np.float64),
-            np.asarray(velocity, dtype=np.float64),
-            float(t),
-            float(dt),
-            refs,
-            bool(reference.moving),
-            params,
-            samples,
-            starts,
-            counts,
-            clear,
-            origin,
-            vel,
-            moving,
-            ids,
-            self._memory_array(memory),
-        )
-        cand = int(out[K.O_CAND])
-        oid = table.names[int(rows[cand])] if cand >= 0 else ""
-        return self._unpack(out, new, oid, ref, k, t, memory)
-
-    def _table_keys(self, table: RegionTable) -> IntArray:
-        """The obstacle keys of a region table's rows (interned once per table)."""
+    def table_keys(self, table: RegionTable) -> IntArray:
+        """The obstacle keys of a region table's rows (interned once per table): the
+        ``ids`` the kernel compares, consistent with the keys of :class:`QuadMemory`'s ids."""
         if self._keyed is not table:
             self._keys = np.array([self._key(n) for n in table.names], dtype=np.int64)
             self._keyed = table
         return self._keys
 
-    def _refs(
-        self, reference: ReferenceSource, ref: Reference, t: float, dt: float, memory: QuadMemory
+    def reference_rows(
+        self, reference: ReferenceSource, ref: Reference, t: float, dt: float, zeta: int
     ) -> Array:
         """The reference rows of :func:`~navstack.robots.quad.shared_kernel.shared_step`: at
         ``t`` and, for the exit test, at its look-ahead times (one row repeated for a
-        reference that is the same at every time, ``constant``)."""
+        reference that is the same at every time, ``constant``); ``ref`` is ``reference(t)``
+        and ``zeta`` the memory's switch."""
         sw = self.config.switch
-        if sw.kind == "lookahead" and memory.zeta == 1:  # the exit test's look-ahead
+        if sw.kind == "lookahead" and zeta == 1:  # the exit test's look-ahead
             row = reference_row(ref)
             if getattr(reference, "constant", False):
-                return np.tile(row, (sw.exit_steps + 1, 1))
+                rows = np.empty((sw.exit_steps + 1, row.shape[0]))
+                rows[:] = row
+                return rows
             tau = self._exit_tau
             return np.stack(
                 [row] + [reference_row(reference(t + dt + j * tau)) for j in range(sw.exit_steps)]

@@ -66,6 +66,11 @@ ROW_DEPTH = 1.0
 """Distance of the virtual point behind the surface that linearises a row from inside its
 region, m (:func:`barrier_row_point`)."""
 
+CULL_SLACK = 1e-6
+"""Margin of the near obstacles' exact ball test, m: a surface point ``ε`` outside the ball
+of threshold ``c`` has a margin above ``c + ε`` (the ball of ``c + ε`` holds every point up
+to that), so 1 µm covers the rounding of a margin (~1e-14 m) many times over."""
+
 COARSE, BAND, FULL, ANY = 0, 1, 2, 3
 """Search modes of :func:`worst_point`."""
 
@@ -381,6 +386,11 @@ def _near(
         if ids[c] == wid:
             continue
         if clear[c] - shift > rad + limit + r:
+            continue
+        # every surface point with margin <= limit lies in the ball: a region wholly outside
+        # it cannot be kept, whatever its search would give (CULL_SLACK: rounding)
+        sd_c, _ = signed_distance(params[c], centre)
+        if sd_c > rad + max(limit, 0.0) + CULL_SLACK:
             continue
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
         pt, g, d, h = cached_search(cache, c, params[c], smp, p, v, u_max, a_max, False, 2, 5e-5)
