@@ -106,3 +106,60 @@ def within_range(
         out_row[k] = i
         m += 1
     return m
+
+
+@kernel
+def first_per_group(
+    rows: NDArray[np.int64],
+    values: NDArray[np.float64],
+    m: int,
+    group: NDArray[np.int64],
+    out_group: NDArray[np.int64],
+    out_value: NDArray[np.float64],
+) -> int:
+    """Keep the first of ``rows[:m]`` in each group (``group[row]``, e.g. a piece's
+    obstacle), in order: returns their number ``k`` and fills ``out_group[:k]`` (the groups)
+    and ``out_value[:k]`` (their ``values``)."""
+    k = 0
+    for j in range(m):
+        gr = group[rows[j]]
+        seen = False
+        for i in range(k):
+            if out_group[i] == gr:
+                seen = True
+                break
+        if seen:
+            continue
+        out_group[k] = gr
+        out_value[k] = values[j]
+        k += 1
+    return k
+
+
+@kernel
+def nearest_two(
+    q: NDArray[np.float64],
+    idx: NDArray[np.int64],
+    n: int,
+    kind: NDArray[np.int64],
+    param: NDArray[np.float64],
+    ring: NDArray[np.int64],
+    verts: NDArray[np.float64],
+    offset: NDArray[np.float64],
+) -> tuple[int, float, float]:
+    """The nearest of the candidates ``idx[:n]`` to ``q`` (shape (3,), m): ``(row, d1, d2)``,
+    its piece row (-1 if none) and signed distance and the second-smallest distance (m;
+    ``inf`` where there is none) (:func:`piece_distance`)."""
+    row = -1
+    d1 = np.inf
+    d2 = np.inf
+    for j in range(n):
+        i = idx[j]
+        d, _, _, _ = piece_distance(q, i, kind, param, ring, verts, offset)
+        if d < d1:
+            d2 = d1
+            d1 = d
+            row = i
+        elif d < d2:
+            d2 = d
+    return row, d1, d2

@@ -77,7 +77,7 @@ from navstack.robots.quad.geometry import ClosestPoint, Region
 from navstack.robots.quad.laws import QuadAvoidanceConfig, Reference, ReferenceSource
 from navstack.robots.quad.laws_kernel import cutoff
 from navstack.robots.quad.search_kernel import R_SIZE
-from navstack.robots.quad.sensing import Candidate
+from navstack.robots.quad.sensing import Candidate, RegionTable
 from navstack.robots.quad.shared_kernel import ROW_DEPTH, ROW_PRECISION, TIE
 from navstack.robots.quad.translational import TranslationalConfig, TranslationalModel
 
@@ -331,6 +331,8 @@ class QuadSharedController:
         self._packed_key: tuple[int, ...] = ()
         self._packed: tuple[Array, Array, IntArray, IntArray, IntArray] | None = None
         self._packed_regions: list[Region] = []
+        self._keyed: RegionTable | None = None
+        self._keys: IntArray = _NO_INT
 
     def initial_memory(self) -> QuadMemory:
         """Memory at the start of a run (tracking)."""
@@ -474,16 +476,8 @@ class QuadSharedController:
         info : QuadControlInfo
             Diagnostics.
         """
-        sw = self.config.switch
         ref = reference(t)
-        if sw.kind == "lookahead" and memory.zeta == 1:  # the exit test's look-ahead
-            tau = self._exit_tau
-            refs = np.stack(
-                [reference_row(ref)]
-                + [reference_row(reference(t + dt + j * tau)) for j in range(sw.exit_steps)]
-            )
-        else:
-            refs = reference_row(ref)[None, :]
+        refs = self.reference_rows(reference, ref, t, dt, memory.zeta)
         k = len(candidates)
         if k:
             params, samples, starts, counts, ids = self._regions(candidates)
@@ -515,9 +509,50 @@ class QuadSharedController:
             ids,
             self._memory_array(memory),
         )
-        zeta = int(out[K.O_ZETA])
         cand = int(out[K.O_CAND])
         oid = candidates[cand].region.obstacle_id if cand >= 0 else ""
+        return self._unpack(out, new, oid, ref, k, t, memory)
+
+    def table_keys(self, table: RegionTable) -> IntArray:
+        """The obstacle keys of a region table's rows (interned once per table): the
+        ``ids`` the kernel compares, consistent with the keys of :class:`QuadMemory`'s ids."""
+        if self._keyed is not table:
+            self._keys = np.array([self._key(n) for n in table.names], dtype=np.int64)
+            self._keyed = table
+        return self._keys
+
+    def reference_rows(
+        self, reference: ReferenceSource, ref: Reference, t: float, dt: float, zeta: int
+    ) -> Array:
+        """The reference rows of :func:`~navstack.robots.quad.shared_kernel.shared_step`: at
+        ``t`` and, for the exit test, at its look-ahead times (one row repeated for a
+        reference that is the same at every time, ``constant``); ``ref`` is ``reference(t)``
+        and ``zeta`` the memory's switch."""
+        sw = self.config.switch
+        if sw.kind == "lookahead" and zeta == 1:  # the exit test's look-ahead
+            row = reference_row(ref)
+            if getattr(reference, "constant", False):
+                rows = np.empty((sw.exit_steps + 1, row.shape[0]))
+                rows[:] = row
+                return rows
+            tau = self._exit_tau
+            return np.stack(
+                [row] + [reference_row(reference(t + dt + j * tau)) for j in range(sw.exit_steps)]
+            )
+        return reference_row(ref)[None, :]
+
+    def _unpack(
+        self,
+        out: Array,
+        new: Array,
+        oid: str,
+        ref: Reference,
+        k: int,
+        t: float,
+        memory: QuadMemory,
+    ) -> tuple[Array, QuadMemory, QuadControlInfo]:
+        """The kernel's outputs and memory as ``(u, memory, info)``."""
+        zeta = int(out[K.O_ZETA])
         p_n = out[K.O_PN : K.O_PN + 3].copy()
         info = QuadControlInfo(
             zeta=zeta,
