@@ -404,12 +404,13 @@ class QuadLoop:
         tb = world.piece_table
         table = self.sensor.table
         moving = bool(reference.moving)
+        along = bool(getattr(reference, "along_path", False))
         out = np.empty(shared_kernel.O_SIZE)  # recorded from the tick's info: one per tick
         mem = self._mem_row.copy()  # written in place when the tick is done
         centre = self._centre
         for _ in range(2):  # at most one refresh
             status, h, k = tick_kernel.sense_and_control(
-                ctrl.params, p_s, v_s, t, self.dt, refs, moving, mem,
+                ctrl.params, p_s, v_s, t, self.dt, refs, moving, along, mem,
                 self.sensor.step, self._neighbour_state(), world.neighbours.indices,
                 tb.kind, tb.param, tb.ring, tb.verts, tb.offset, world.found_distances,
                 world.found_points, world.found_rows, self.sensor.piece_obstacle,

@@ -54,6 +54,7 @@ def sense_and_control(
     dt: float,
     refs: Array,
     ref_moving: bool,
+    ref_path: bool,
     mem: Array,
     step: float,
     nb: Array,
@@ -93,6 +94,8 @@ def sense_and_control(
         Reference rows (:func:`~navstack.robots.quad.shared_kernel.shared_step`).
     ref_moving : bool
         Whether the reference moves.
+    ref_path : bool
+        Whether the reference is a target along a plan's path (the slide's side rule).
     mem : ndarray, shape (M_SIZE,)
         Controller memory (replaced by the next tick's when ``DONE``).
     step : float
@@ -155,7 +158,8 @@ def sense_and_control(
         ids[j] = r_keys[i]
     origin = centre.copy() if k > 0 else np.zeros(3)
     out, new = shared_step(
-        prm, p, v, t, dt, refs, ref_moving, params, r_samples, starts, counts, clear[:k].copy(),
+        prm, p, v, t, dt, refs, ref_moving, ref_path, params, r_samples, starts, counts,
+        clear[:k].copy(),
         origin, np.zeros((k, 3)), np.zeros(k, dtype=np.bool_), ids, mem,
     )  # fmt: skip
     out_buf[:] = out
