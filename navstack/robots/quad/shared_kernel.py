@@ -151,7 +151,8 @@ def _ball(prm: Array, q: Array, w: Array, threshold: float) -> tuple[Array, floa
     ``d_k - ||w||² cos θ_k / (2 (||U_k|| - α)) <= c`` implies, with ``D = min_i u_i,max -
     α_max``, ``x = p_k - q`` and ``κ = ||w|| / (2 D)``: ``||x||² <= c ||x|| + κ (w · x)⁺``,
     hence ``||x - κ w / 2|| <= κ ||w|| / 2 + c``: a ball ahead of the robot of radius
-    ``||w||² / (4 D) + c``, centred ``||w|| w / (4 D)`` ahead of it.
+    ``||w||² / (4 D) + c``, centred ``||w|| w / (4 D)`` ahead of it. For ``c < 0`` the same
+    steps give the radius at ``c = 0`` only: callers cull with ``max(c, 0)``.
     """
     speed = speed_of(w)
     k = speed / (2.0 * prm[P_DECEL])
@@ -255,8 +256,10 @@ def worst_point(
             c_shift = _dist3(c_centre, origin)
             c_moved = _dist3(q, origin)
         # a lower bound of the distance from the ball's centre to the obstacle surface
-        # against the ball that holds every point with margin <= min(threshold, best)
-        if clear[c] - c_shift > c_rad + min(threshold, best) + r:
+        # against the ball that holds every point with margin <= min(threshold, best); for a
+        # negative margin c the ball's radius is _ball's at c = 0, not smaller (its proof
+        # bounds c ||x|| by c (||x - κ w / 2|| + κ ||w|| / 2) only for c >= 0)
+        if clear[c] - c_shift > c_rad + max(min(threshold, best), 0.0) + r:
             continue
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
         pt, g, d, h = cached_search(cache, c, params[c], smp, q, w, u_max, a_max, False, 2, 5e-5)
@@ -386,7 +389,7 @@ def _near(
     for c in range(n):
         if ids[c] == wid:
             continue
-        if clear[c] - shift > rad + limit + r:
+        if clear[c] - shift > rad + max(limit, 0.0) + r:
             continue
         # every surface point with margin <= limit lies in the ball: a region wholly outside
         # it cannot be kept, whatever its search would give (CULL_SLACK: rounding)
