@@ -76,10 +76,17 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
             if len(comp) > 1:
                 out.append(sorted(comp))
 
-    sys.setrecursionlimit(10_000)
-    for v in graph:
-        if v not in index:
-            visit(v)
+    # deep enough for the package's import graph; restored, since the limit is the process's
+    # (left at 10,000 it let the pure-Python YAML parser of later tests in this worker go ten
+    # times deeper into a nesting bomb before its RecursionError: 15 s instead of 1.3 s)
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(limit, 10_000))
+    try:
+        for v in graph:
+            if v not in index:
+                visit(v)
+    finally:
+        sys.setrecursionlimit(limit)
     return out
 
 

@@ -605,16 +605,27 @@ def _yaml_error_message(exc: Exception, text: str) -> str:
     return f"invalid YAML value: {_clip(str(exc))}"
 
 
+_LIBYAML_TOO_DEEP = "exceeded maximum nesting depth"
+"""LibYAML's ``problem`` for a document nested deeper than its limit."""
+
+
 def _parse_yaml(text: str, source: str) -> object:
     """``yaml.safe_load(text)`` refusing duplicate keys; any failure is a :class:`MapError`.
 
     LibYAML's loader (when PyYAML has it) reads large maps about ten times faster; a document
-    it rejects is read again by the pure-Python loader, whose error message is reported.
+    it rejects is read again by the pure-Python loader, whose error message is reported. A
+    document nested deeper than LibYAML's limit (1,000 levels) is not: the pure-Python scanner
+    takes time quadratic in the depth to reach its RecursionError (1.3 s for 5,000 brackets,
+    15 s with a recursion limit of 10,000), so that error is reported at once, as the same
+    "nested too deeply".
     """
     try:
         return load_yaml(text)
     except DuplicateKeyError as exc:
         _Where(source).fail(str(exc))
+    except yaml.MarkedYAMLError as exc:
+        if exc.problem == _LIBYAML_TOO_DEEP:
+            _Where(source).fail(_yaml_error_message(RecursionError(), text))
     except Exception:  # reported below, with the pure-Python loader's message
         pass
     try:

@@ -241,11 +241,15 @@ def _moving_obstacle(doc: Any, motion: Any, planned: bool) -> dict[str, Any]:
     return ob
 
 
+MAP_DOCS = [_load(p) for p in MAP_FILES]
+"""The parsed :data:`MAP_FILES`, read once (every example deep-copies the one it edits)."""
+
+
 @st.composite
 def map_documents(draw: st.DrawFn) -> Any:
     """Near-valid map documents: mutated files, special obstacles, absurd radii and bounds,
     special motions on unplanned (and planned) obstacles."""
-    docs = [_load(p) for p in MAP_FILES]
+    docs = MAP_DOCS
     choice = draw(st.integers(0, 4))
     if choice == 4:
         doc = copy.deepcopy(draw(st.sampled_from(docs)))
@@ -367,6 +371,11 @@ def worker() -> Iterator[_Worker]:
     w.close()
 
 
+_DUMPER: Any = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+"""LibYAML's safe dumper where PyYAML has it: the same documents as ``yaml.safe_dump`` for
+the maps here, written about ten times faster (a map with 10,002 waypoints: 0.7 s in Python)."""
+
+
 def _check_map_doc(doc: Any, tmp: Path) -> bool:
     """parse_map and load_map on ``doc``; True when it is a valid map."""
     try:
@@ -376,7 +385,7 @@ def _check_map_doc(doc: Any, tmp: Path) -> bool:
         one_line_error(err)
         valid = False
     try:
-        text = yaml.safe_dump(doc, allow_unicode=True)
+        text = yaml.dump(doc, Dumper=_DUMPER, allow_unicode=True)
     except (yaml.YAMLError, RecursionError):
         return valid
     path = tmp / "map.yaml"

@@ -7,6 +7,7 @@ import copy
 import itertools
 import math
 import random
+import sys
 from collections.abc import Callable
 from datetime import date
 from pathlib import Path
@@ -724,6 +725,21 @@ def test_yaml_level_errors(tmp_path: Path, text: str, phrase: str) -> None:
     path = tmp_path / "bad.yaml"
     path.write_text(text, encoding="utf-8")
     check_error(load_error(path), path, "", phrase)
+
+
+def test_nesting_verdict_does_not_depend_on_the_recursion_limit(tmp_path: Path) -> None:
+    """1,500 nested brackets are over LibYAML's limit: the map is refused as nested too deeply
+    even where the pure-Python parser, with a raised recursion limit, would read them (as a
+    list, and refuse it as no mapping; it took 4 s to)."""
+    path = tmp_path / "deep.yaml"
+    path.write_text("[" * 1500 + "]" * 1500, encoding="utf-8")
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(20_000)
+    try:
+        err = load_error(path)
+    finally:
+        sys.setrecursionlimit(limit)
+    check_error(err, path, "", "YAML syntax error: the document is nested too deeply")
 
 
 def test_not_utf8(tmp_path: Path) -> None:
