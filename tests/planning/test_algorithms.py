@@ -26,7 +26,9 @@ FIELD = load_map(ROOT / "maps" / "obstacle_field.yaml")
 
 @pytest.mark.parametrize("name", preset_names())
 def test_every_bundled_preset_plans_an_exact_path_that_keeps_r_plus_margin(name: str) -> None:
-    cfg = replace(load_preset(name), time_budget=min(load_preset(name).time_budget, 0.5))
+    # 2 s at most: the batch planners (FMT's batch of 2,000 samples, checked in Python) took
+    # more than 0.5 s of wall time on a loaded 2-core machine; the rest stop at their first path
+    cfg = replace(load_preset(name), time_budget=min(load_preset(name).time_budget, 2.0))
     res = plan_map(FIELD, cfg, seed=1, turning_radius=1.5 / math.pi)  # Dubins, Reeds-Shepp
     assert res.status is PlanStatus.EXACT, name
     world = World.from_map(FIELD)
