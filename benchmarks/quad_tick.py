@@ -147,7 +147,8 @@ def measure(n: int, repeats: int) -> None:
     }
     parts["rest"] = total - sum(parts.values())
 
-    # the control step on avoidance ticks, replaying the recorded states
+    # the control step on avoidance ticks, replaying the recorded states through the Python
+    # wrapper (not the compiled sense-and-control call the loop makes): the variants' ratios
     sensor = QuadObstacleSensor(world, spec.robot_radius)
     goal = StaticGoal(GOAL)
     variants = {
@@ -203,7 +204,10 @@ def measure(n: int, repeats: int) -> None:
         f"{name} {spent_ * 1e6:.1f} us ({count} ticks, x{spent_ / base:.2f})"
         for name, (spent_, count) in held.items()
     ]
-    print("    control on avoidance ticks: " + "; ".join(out))
+    print(
+        "    control on avoidance ticks, through the Python wrapper (QuadSharedController.step"
+        " on the sensor's candidate objects; the relative cost of the variants): " + "; ".join(out)
+    )
 
 
 def main() -> None:
