@@ -555,11 +555,15 @@ def slide_direction(
     ndarray, shape (3,)
         Unit vector normal to ``normal``.
     """
+    rows = np.zeros((0, 3)) if faces is None else np.ascontiguousarray(faces, dtype=np.float64)
+    if rows.ndim != 2 or rows.shape[1] != 3 or rows.shape[0] > 3 or not np.all(np.isfinite(rows)):
+        raise ConfigError(
+            f"faces must be at most 3 finite outward normals, shape (k, 3); got shape {rows.shape}"
+        )
     return lk.slide_direction(
         _f(normal), _f(position), _f(goal), previous is not None,
         _f(previous) if previous is not None else _ZERO3, interior is not None,
-        _f(interior) if interior is not None else _ZERO3,
-        np.zeros((0, 3)) if faces is None else np.ascontiguousarray(faces, dtype=np.float64),
+        _f(interior) if interior is not None else _ZERO3, rows,
     )  # fmt: skip
 
 

@@ -30,6 +30,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from navstack.errors import ConfigError
 from navstack.mission import run_mission
 from navstack.planning.presets import load_preset
 from navstack.robots.quad.geometry import braking_margin, max_accel_along
@@ -283,6 +284,12 @@ def test_slide_direction_never_points_out_through_a_near_face() -> None:
         slide_direction(n, np.zeros(3), np.array([6.0, 1.0, -1.0]), faces=np.zeros((0, 3))),
         slide_direction(n, np.zeros(3), np.array([6.0, 1.0, -1.0])),
     )
+
+
+def test_slide_direction_refuses_more_than_three_faces() -> None:
+    n = np.array([-1.0, 0.0, 0.0])
+    with pytest.raises(ConfigError, match="at most 3 finite outward normals"):
+        slide_direction(n, np.zeros(3), np.ones(3), faces=np.eye(3).repeat(2, axis=0))
 
 
 def test_slide_direction_at_the_floor_keeps_a_side_along_it() -> None:
