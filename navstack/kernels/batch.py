@@ -8,6 +8,7 @@ from numpy.typing import NDArray
 from navstack.kernels.distance import box_2d, box_3d, circle_2d, ring_2d, sphere_3d
 from navstack.kernels.jit import kernel
 from navstack.kernels.pieces import BOX_2D, BOX_3D, CIRCLE_2D, RING_2D, SPHERE_3D
+from navstack.kernels.scalar import norm3
 
 
 @kernel
@@ -163,3 +164,38 @@ def nearest_two(
         elif d < d2:
             d2 = d
     return row, d1, d2
+
+
+@kernel
+def nearest_covered(
+    q: NDArray[np.float64],
+    idx: NDArray[np.int64],
+    n: int,
+    origin: NDArray[np.float64],
+    radius: float,
+    drift: float,
+    gap: float,
+    slack: float,
+    kind: NDArray[np.int64],
+    param: NDArray[np.float64],
+    ring: NDArray[np.int64],
+    verts: NDArray[np.float64],
+    offset: NDArray[np.float64],
+) -> tuple[int, float]:
+    """The nearest of a neighbour list's candidates ``idx[:n]`` to ``q`` (shape (3,), m), when
+    the list provably holds the nearest piece of the whole table: ``(row, d)``, its row and
+    signed distance (m), or ``(-1, d)`` when it does not (refresh the list).
+
+    The list (a broad phase at ``origin``, shape (3,), m, of ``radius`` m, obstacles drifted
+    by at most ``drift`` m since) holds every piece with a point within ``radius - slack - |q -
+    origin| - drift`` of ``q``; with ``max(d, 0) + gap`` inside that, every piece left out is
+    farther than ``d + gap`` (``gap``, m, covers the kernels' rounding, ~1e-14 m), so ``d``
+    is the smallest :func:`piece_distance` over every piece bit for bit.
+    """
+    row, d1, _ = nearest_two(q, idx, n, kind, param, ring, verts, offset)
+    if row < 0:
+        return -1, d1
+    reach = max(d1, 0.0) + gap + norm3(q[0] - origin[0], q[1] - origin[1], q[2] - origin[2])
+    if not reach + drift <= radius - slack:
+        return -1, d1
+    return row, d1

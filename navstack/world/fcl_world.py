@@ -21,8 +21,10 @@ Contract
   (:mod:`navstack.world.neighbours`, refreshed by the FCL broad phase) and their exact values
   from the compiled kernels (:mod:`navstack.kernels`) on the world's piece table
   (:mod:`navstack.world.piece_table`), moving pieces at their current offsets.
-  :meth:`World.broad_phase` is the same query uncached and in FCL, its reference; every other
-  query (clearance, validity, segments) is FCL's.
+  :meth:`World.broad_phase` is the same query uncached and in FCL, its reference.
+  :meth:`World.clearance_distance` (the clearance the closed loop records) is the compiled
+  distance of the nearest piece, from a second neighbour list; :meth:`World.clearance`, its
+  reference, and every other query (validity, segments) are FCL's.
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ import shapely
 from numpy.typing import NDArray
 from shapely.geometry import Point as ShapelyPoint
 
-from navstack.kernels.batch import distances, nearest_two, within_range
+from navstack.kernels.batch import distances, nearest_covered, within_range
 from navstack.world.checks import check_number, check_point, check_world
 from navstack.world.convex import Ring, convex_pieces
 from navstack.world.motion import Motion
@@ -53,9 +55,8 @@ _QUERY_RADIUS = 1e-3
 """Radius of the small sphere used as a point query, m (added back to every distance)."""
 
 NEAREST_GAP = 1e-9
-"""How much nearer than every other piece the compiled distances must put a piece for
-:meth:`World.clearance_distance` to measure it alone with FCL, m (the kernels agree with
-FCL to ~1e-14 m)."""
+"""Margin beyond the nearest candidate's distance that :meth:`World.clearance_distance`'s
+neighbour list must cover, m (the kernels agree with FCL to ~1e-14 m)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -326,7 +327,9 @@ class World:
         """The neighbour list :meth:`within` draws its candidate pieces from."""
         self.nearest_list = NeighbourList(self._broad, n, self.max_speed, DEFAULT_SKIN)
         """The neighbour list :meth:`clearance_distance` draws the nearest piece from (its
-        range: the last clearance it measured)."""
+        range: the clearance FCL measured where it was last refreshed)."""
+        self._near_origin = np.zeros(3)
+        self._near_seen = -1  # refresh count _near_origin was read at
         # mgr.update() refits every object (~2.5 us at 10 objects, ~22 us at 1000), one
         # update(obj) costs ~2 us: refit the whole tree only when few objects are static
         self._bulk_update = len(self._moving) > 1 and 8 * len(self._moving) >= len(self._pieces)
@@ -539,64 +542,58 @@ class World:
         return self._from_result(self._piece_of(res.o1), d, res.nearest_points[0], p)
 
     def clearance_distance(self, p: Sequence[float] | NDArray[np.float64]) -> float:
-        """:meth:`clearance`'s distance alone (the same float), m (``inf`` for an empty world).
+        """Signed distance from ``p`` (shape (dim,), m) to the nearest obstacle surface, m, from
+        the compiled kernels: :meth:`nearest_distance`'s value bit for bit (``inf`` for an
+        empty world; negative inside an obstacle), moving pieces where they stand at
+        :attr:`time`.
 
-        Outside every piece of a world without polygon pieces the distance is FCL's value to
-        the query sphere plus its radius, read without building a :class:`Clearance`; any other
-        case (inside, a polygon or a moving piece nearest) is :meth:`clearance` itself.
-
-        FCL's broad phase returns the narrow-phase distance of the nearest piece, so when the
-        nearest piece is known that one ``fcl.distance`` gives the same float (the same call,
-        in the same argument order, that the manager's callback makes). It is known when the
-        compiled distances (within 1e-14 m of FCL's, ``tests/kernels``) over the candidates
-        of :attr:`nearest_list` find one nearer than the rest by more than
-        :data:`NEAREST_GAP`, outside the query sphere by more than that, and the list covers
-        every piece that near (its skin test, ``world/neighbours.py``). Otherwise the manager
-        is asked, and the list is refreshed at ``p`` with the distance it gave as its range.
+        In 3-D the nearest piece is drawn from :attr:`nearest_list`
+        (:func:`~navstack.kernels.batch.nearest_covered`: the list provably holds it). When it
+        does not, FCL's broad phase gives the nearest distance ``d`` (one manager query) and the
+        list is refreshed at ``p`` with range ``max(d, 0) + 2 NEAREST_GAP``; the compiled
+        distances (within 1e-14 m of FCL's, ``tests/kernels``) then decide again, and only if
+        the list still cannot show its nearest piece is every piece evaluated. The closed loop
+        records this value as the clearance, so that its compiled and its Python ticks agree
+        bit for bit (:meth:`clearance` is FCL's own answer, the reference).
         """
         if not self._pieces:
             return math.inf
-        nbl = self.nearest_list
-        o = nbl.origin
-        simple = not self._has_polygons and self.dim == 3
-        if o is not None and simple:
-            q = self._q
-            q[0], q[1], q[2] = p[0], p[1], p[2]
-            tb = self._table
-            row, d1, d2 = nearest_two(
-                q, nbl.indices, nbl.count, tb.kind, tb.param, tb.ring, tb.verts, tb.offset
-            )
-            reach = d1 + NEAREST_GAP + math.dist(o, (q[0], q[1], q[2]))
-            reach += nbl.max_speed * abs(self.time - nbl.time)
-            if (
-                row >= 0
-                and d1 > _QUERY_RADIUS + NEAREST_GAP
-                and d2 - d1 > NEAREST_GAP
-                and reach <= nbl.radius - SLACK
-            ):
-                piece = self._pieces[row]
-                if piece.base is None and piece.ring is None:
-                    self._place(self._query, p)
-                    res = fcl.DistanceResult()
-                    fcl.distance(piece.obj, self._query, self._dist_req, res)
-                    return float(res.min_distance) + _QUERY_RADIUS
-        self._place(self._query, p)
+        if self.dim != 3:
+            return self.nearest_distance(p)
+        q = self._q
+        q[0], q[1], q[2] = p[0], p[1], p[2]
+        row, d = self._nearest_listed(q)
+        if row >= 0:
+            return d
+        self._place(self._query, q)
         data = fcl.DistanceData(self._dist_req, fcl.DistanceResult())
         self._manager.distance(self._query, data, fcl.defaultDistanceCallback)
-        res = data.result
-        d = float(res.min_distance)
-        if d >= 0.0 and not self._has_polygons:
-            piece = self._piece_of(res.o1)
-            if piece.base is None and piece.ring is None:
-                if simple:
-                    nbl.refresh(
-                        (float(p[0]), float(p[1]), float(p[2])), d + 2.0 * NEAREST_GAP, self.time
-                    )
-                return d + _QUERY_RADIUS
-        c = self.clearance(tuple(float(x) for x in p))
-        return math.inf if c is None else c.distance
+        reach = max(float(data.result.min_distance) + _QUERY_RADIUS, 0.0) + 2.0 * NEAREST_GAP
+        nbl = self.nearest_list
+        nbl.refresh((float(q[0]), float(q[1]), float(q[2])), reach, self.time)
+        row, d = self._nearest_listed(q)
+        return d if row >= 0 else self.nearest_distance(q)
 
-    def nearest_distance(self, p: Sequence[float]) -> float:
+    def _nearest_listed(self, q: NDArray[np.float64]) -> tuple[int, float]:
+        """:func:`~navstack.kernels.batch.nearest_covered` on :attr:`nearest_list` at ``q``
+        (shape (3,), m): ``(row, d)``, row -1 when the list cannot show its nearest piece."""
+        nbl = self.nearest_list
+        o = nbl.origin
+        if o is None:
+            return -1, math.inf
+        origin = self._near_origin
+        if nbl.refreshes != self._near_seen:
+            origin[0], origin[1], origin[2] = o
+            self._near_seen = nbl.refreshes
+        tb = self._table
+        row, d = nearest_covered(
+            q, nbl.indices, nbl.count, origin, nbl.radius,
+            nbl.max_speed * abs(self.time - nbl.time), NEAREST_GAP, SLACK,
+            tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
+        )  # fmt: skip
+        return int(row), float(d)
+
+    def nearest_distance(self, p: Sequence[float] | NDArray[np.float64]) -> float:
         """Signed distance from ``p`` (m) to the nearest obstacle surface, m, from the
         compiled kernels over every piece (``inf`` for an empty world).
 

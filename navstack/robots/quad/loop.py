@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 
 from navstack.errors import ConfigError
 from navstack.robots.quad import shared_kernel, tick_kernel
+from navstack.robots.quad.fast import FastLoop
 from navstack.robots.quad.laws import Reference, ReferenceSource, StaticGoal
 from navstack.robots.quad.layer import QuadAvoidanceLayer
 from navstack.robots.quad.plant import DesiredTranslational, PlantState, RigidBodyPlant
@@ -254,6 +255,9 @@ class QuadLoop:
         Ticks to preallocate.
     config : QuadSimConfig
         Tick and sensing mode.
+    compiled : bool
+        Run the ticks it can in compiled code (:mod:`navstack.robots.quad.fast`; the same
+        result bit for bit); False runs every tick in the Python loop.
     """
 
     def __init__(
@@ -267,6 +271,7 @@ class QuadLoop:
         start: Array,
         n: int,
         config: QuadSimConfig,
+        compiled: bool = True,
     ) -> None:
         self.sensor, self.controller, self.plant = sensor, controller, plant
         self.config = config
@@ -316,6 +321,20 @@ class QuadLoop:
             self._rows = np.zeros(n_pieces, dtype=np.int64)
             self._clear = np.zeros(n_pieces)
             self._centre = np.zeros(3)
+        self._fast: FastLoop | None = None
+        if compiled and self._compiled and self._translational:  # the run fast.py implements
+            assert isinstance(plant, TranslationalPlant)
+            self._fast = FastLoop(self, plant.model)
+
+    @property
+    def compiled_ticks(self) -> int:
+        """Ticks of this run that ran compiled so far."""
+        return self._fast.ticks if self._fast is not None else 0
+
+    def fast_forward(self, sim: Simulation[Any, QuadResult]) -> int:
+        """Compiled ticks from ``sim``'s next one (:class:`navstack.robots.quad.fast.FastLoop`;
+        0 when the run is not one it implements)."""
+        return self._fast(sim) if self._fast is not None else 0
 
     def position(self, state: Any) -> tuple[float, ...]:
         return tuple(self.plant.measure(state)[0].tolist())
@@ -516,6 +535,7 @@ def simulate_quad(
     disturbance: InputDisturbance,
     rng: np.random.Generator,
     config: QuadSimConfig,
+    compiled: bool = True,
 ) -> QuadResult:
     """Run a quad-rotor avoidance layer in the one closed loop (:class:`QuadLoop`).
 
@@ -538,6 +558,9 @@ def simulate_quad(
         The run's only source of randomness.
     config : QuadSimConfig
         Tick, duration, tolerances, sensing mode.
+    compiled : bool
+        Run the ticks it can in compiled code (:mod:`navstack.robots.quad.fast`); False runs
+        every tick in the Python loop (the same result bit for bit).
 
     Returns
     -------
@@ -553,5 +576,6 @@ def simulate_quad(
         start=start,
         n=loop.max_ticks,
         config=config,
+        compiled=compiled,
     )
     return Simulation(part, plant.initial(np.asarray(start, dtype=float)), goal, loop).run()

@@ -85,6 +85,11 @@ class TranslationalModel:
         vmax = config.v_max if config.v_max is not None else (math.inf,) * 3
         self._vmax = np.asarray(vmax, dtype=np.float64)
 
+    @property
+    def v_cut(self) -> Array:
+        """Per-axis velocity cut-off as the kernels take it, m/s, shape (3,) (inf: none)."""
+        return self._vmax
+
     def initial(self, position: Array) -> TranslationalState:
         """At rest at ``position`` (shape (3,), m)."""
         return TranslationalState(np.asarray(position, dtype=float).copy(), np.zeros(3))
