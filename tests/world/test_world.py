@@ -178,3 +178,41 @@ def test_world_from_map_keeps_unplanned_out_of_the_planner_world() -> None:
     assert set(real_world.obstacle_ids) == {"static", "hidden"}
     assert planner_world.is_valid((2.0, 8.0), 0.3)
     assert not real_world.is_valid((2.0, 8.0), 0.3)
+
+
+def _field_3d(seed: int, n: int = 40) -> World:
+    rng = np.random.default_rng(seed)
+    obs: list[Sphere | Box] = []
+    for i in range(n):
+        c = tuple(float(x) for x in rng.uniform(0.0, 10.0, 3))
+        if i % 2:
+            obs.append(Sphere(id=f"s{i}", center=c, radius=float(rng.uniform(0.2, 0.8))))
+        else:
+            size = tuple(float(x) for x in rng.uniform(0.2, 1.5, 3))
+            yaw, pitch = float(rng.uniform(-3, 3)), float(rng.uniform(-0.5, 0.5))
+            obs.append(Box(id=f"b{i}", center=c, size=size, yaw=yaw, pitch=pitch))
+    return World(obs, 3)
+
+
+def test_clearance_distance_is_the_compiled_nearest_distance_and_fcl_to_1e12() -> None:
+    """The clearance the quad-rotor loop records: the smallest compiled piece distance bit for
+    bit (drawn from the nearest list when it provably holds that piece), and FCL's value to
+    1e-12 m, inside obstacles too; a walk reuses the list for most queries."""
+    world = _field_3d(1)
+    rng = np.random.default_rng(2)
+    p = np.array([5.0, 5.0, 5.0])
+    points = []
+    for _ in range(1500):  # a walk of 1 cm steps (the list reused), then random jumps
+        p = np.clip(p + rng.normal(0.0, 0.01, 3), 0.0, 10.0)
+        points.append(p.copy())
+    points += [rng.uniform(0.0, 10.0, 3) for _ in range(300)]
+    inside = 0
+    for q in points:
+        d = world.clearance_distance(q)
+        assert d == world.nearest_distance(q)  # bit for bit
+        ref = world.clearance(tuple(float(x) for x in q))
+        assert ref is not None and abs(d - ref.distance) <= 1e-12
+        inside += d < 0.0
+    assert inside > 0
+    assert world.nearest_list.refreshes < 0.2 * len(points)
+    assert World([], 3).clearance_distance(np.zeros(3)) == math.inf

@@ -373,6 +373,7 @@ def run_quad(
     spec: MapSpec,
     run: QuadRunSpec | None = None,
     goal: Sequence[float] | GoalSource | None = None,
+    compiled: bool = True,
 ) -> QuadResult:
     """Simulate the quad-rotor shared controller on a 3-D map.
 
@@ -387,6 +388,9 @@ def run_quad(
         A static goal replacing the map's, or any goal source (e.g. a
         :class:`~navstack.sequencing.WaypointSequencer` handing out a plan's waypoints); the
         default is the run's moving target if it has one, else the map's goal.
+    compiled : bool
+        Run the ticks it can in compiled code (:mod:`navstack.robots.quad.fast`); False runs
+        every tick in the Python loop (the same result bit for bit).
 
     Returns
     -------
@@ -436,6 +440,7 @@ def run_quad(
         "disturbance": disturbance,
         "rng": rng,
         "config": cfg,
+        "compiled": compiled,
     }
     if run.plant == "rigid":
         return simulate_quad(plant=RigidPlant(RigidBodyPlant()), **common)  # type: ignore[arg-type]
