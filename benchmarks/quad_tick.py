@@ -4,12 +4,21 @@ For each obstacle count N a 3-D field of N obstacles (spheres and rotated boxes,
 laid between (0, 0, 5) and (60, 60, 5); the translational model flies it under the chapter-5
 shared controller (preset ``thesis_sim``, 100 Hz). Reported per N:
 
-- closed-loop CPU per tick (median of ``--repeats``) and its split, timed inside one more
-  closed loop so the parts add up: sense and control (the one kernel call per tick,
-  ``tick_kernel.sense_and_control``: sensing ball, candidate pieces, switch, p_n search,
-  laws), the sensing neighbour list's refreshes (FCL's broad phase), the rest of
-  ``QuadLoop.tick`` (its Python: reference rows, memory, outputs), the clearance query for
-  the metrics (FCL), record, integrate, and the rest (the one loop: goal, exit checks);
+- closed-loop CPU per tick (median of ``--repeats``) with the whole-run compiled loop (the
+  default, :mod:`navstack.robots.quad.fast`) and with every tick in the Python loop
+  (``compiled=False``);
+- the compiled loop's split, timed inside one more closed loop so the parts add up: the
+  compiled ticks (``fast.run_ticks``: goal, clearance, sense and control, exit checks,
+  record, integrate), the driver between its calls (set-up, both neighbour lists' FCL
+  refreshes), the ticks the Python loop runs (``Simulation.step``: the last one, any that
+  needs Python) and the rest (``Simulation.run``, the result); with how many ticks ran
+  compiled and how often each list was refreshed;
+- the Python loop's split, timed the same way: sense and control (the one kernel call per
+  tick, ``tick_kernel.sense_and_control``: sensing ball, candidate pieces, switch, p_n
+  search, laws; also the bulk of a compiled tick), the sensing neighbour list's refreshes
+  (FCL's broad phase), the rest of ``QuadLoop.tick`` (its Python: reference rows, memory,
+  outputs), the clearance for the metrics (``World.clearance_distance``), record, integrate,
+  and the rest (the one loop: goal, exit checks);
 - ticks near an obstacle (at least one candidate searched) and ticks in avoidance;
 - one FCL broad-phase distance query (``World.clearance``) at the visited positions, and the
   ratio tick / query, so the figures compare across machines;
@@ -33,17 +42,20 @@ import math
 import statistics
 import time
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 from cpu_timing import per_call, timed
 
-from navstack.robots.quad import tick_kernel
+from navstack.robots.quad import fast, tick_kernel
+from navstack.robots.quad.fast import FastLoop
 from navstack.robots.quad.laws import QuadAvoidanceConfig, StaticGoal
 from navstack.robots.quad.loop import QuadLoop, QuadSimConfig, TranslationalPlant, simulate_quad
 from navstack.robots.quad.result import QuadResult
 from navstack.robots.quad.scenario import QuadRunSpec, build_quad_controller
 from navstack.robots.quad.sensing import QuadObstacleSensor
 from navstack.robots.quad.translational import InputDisturbance, TranslationalModel
+from navstack.sim.loop import Simulation
 from navstack.world.fcl_world import World
 from navstack.world.shapes import Box, Obstacle, Sphere
 from navstack.world.spec import MapSpec
@@ -94,8 +106,11 @@ def field(n: int, seed: int = 0) -> MapSpec:
     )
 
 
-def closed_loop(spec: MapSpec, run: QuadRunSpec, world: World) -> tuple[QuadResult, float]:
-    """One closed-loop flight of the field: its result and CPU time, s."""
+def closed_loop(
+    spec: MapSpec, run: QuadRunSpec, world: World, compiled: bool = True
+) -> tuple[QuadResult, float]:
+    """One closed-loop flight of the field (``compiled``: with the whole-run compiled loop):
+    its result and CPU time, s."""
     model = TranslationalModel(run.model)
     t0 = time.process_time()
     res = simulate_quad(
@@ -107,23 +122,77 @@ def closed_loop(spec: MapSpec, run: QuadRunSpec, world: World) -> tuple[QuadResu
         disturbance=InputDisturbance(alpha=run.model.alpha),
         rng=np.random.default_rng(0),
         config=QuadSimConfig(dt=run.dt, duration=run.duration),
+        compiled=compiled,
     )
     return res, time.process_time() - t0
+
+
+def tick_cost(
+    spec: MapSpec, run: QuadRunSpec, world: World, compiled: bool, repeats: int
+) -> tuple[QuadResult, float]:
+    """The median CPU per tick over ``repeats`` flights, s, and the last flight."""
+    costs = []
+    res = None
+    for _ in range(repeats):
+        res, cpu = closed_loop(spec, run, world, compiled)
+        costs.append(cpu / res.ticks)
+    assert res is not None
+    return res, statistics.median(costs)
+
+
+def compiled_split(
+    spec: MapSpec, run: QuadRunSpec, world: World
+) -> tuple[dict[str, float], int, int, float, int, int]:
+    """The compiled loop's split (module docstring), s per tick, with the tick count, the
+    ticks that ran compiled, the instrumented CPU per tick and both lists' refreshes."""
+    spent: dict[str, float] = {}
+    count = [0]
+    inner = FastLoop.__call__
+
+    def counting(self: FastLoop, sim: Simulation[Any, Any]) -> int:
+        done = inner(self, sim)
+        count[0] += done
+        return done
+
+    sensing0, nearest0 = world.neighbours.refreshes, world.nearest_list.refreshes
+    FastLoop.__call__ = counting  # type: ignore[method-assign]
+    try:
+        with (
+            timed(fast, "run_ticks", spent),
+            timed(FastLoop, "__call__", spent),
+            timed(Simulation, "step", spent),
+        ):
+            res, total = closed_loop(spec, run, world)
+    finally:
+        FastLoop.__call__ = inner  # type: ignore[method-assign]
+    n = res.ticks
+    kernel = spent.get("run_ticks", 0.0)
+    parts = {
+        "compiled ticks (run_ticks)": kernel,
+        "driver and refreshes": spent.get("__call__", 0.0) - kernel,
+        "Python ticks": spent.get("step", 0.0),
+    }
+    parts["rest"] = total - sum(parts.values())
+    return (
+        {k: v / n for k, v in parts.items()},
+        n,
+        count[0],
+        total / n,
+        world.neighbours.refreshes - sensing0,
+        world.nearest_list.refreshes - nearest0,
+    )
 
 
 def measure(n: int, repeats: int) -> None:
     spec = field(n)
     run = QuadRunSpec(preset="thesis_sim", duration=60.0)
     world = World.from_map(spec, include_unplanned=True)
-    costs = []
-    res = None
-    for _ in range(repeats):
-        res, cpu = closed_loop(spec, run, world)
-        costs.append(cpu / res.ticks)
-    assert res is not None
-    tick = statistics.median(costs)
+    res, tick = tick_cost(spec, run, world, True, repeats)
+    res_py, tick_py = tick_cost(spec, run, world, False, repeats)
+    assert (res_py.status, res_py.ticks) == (res.status, res.ticks)
+    c_parts, c_ticks, c_compiled, c_total, c_sensing, c_nearest = compiled_split(spec, run, world)
 
-    # split of a tick, timed inside one more closed loop so that the parts add up
+    # split of a tick of the Python loop, timed inside one more closed loop so the parts add up
     spent: dict[str, float] = {}
     with (
         timed(tick_kernel, "sense_and_control", spent),
@@ -133,7 +202,7 @@ def measure(n: int, repeats: int) -> None:
         timed(QuadLoop, "record", spent),
         timed(QuadLoop, "advance", spent),
     ):
-        res_t, total = closed_loop(spec, run, world)
+        res_t, total = closed_loop(spec, run, world, compiled=False)
     ticks = res_t.ticks
     kernel = spent.get("sense_and_control", 0.0)
     refresh = spent.get("refresh", 0.0)
@@ -141,7 +210,7 @@ def measure(n: int, repeats: int) -> None:
         "sense+control kernel": kernel,
         "neighbour refresh": refresh,
         "tick wrapper": spent["tick"] - kernel - refresh - spent["clearance"],
-        "clearance query": spent["clearance"],
+        "clearance": spent["clearance"],
         "record": spent["record"],
         "integrate": spent["advance"],
     }
@@ -191,12 +260,19 @@ def measure(n: int, repeats: int) -> None:
             f"; target <= {TICK_TARGET_US:g} us at 100 obstacles: {'met' if ok else 'NOT met'}"
         )
     print(
-        f"    {tick * 1e6:7.1f} us CPU per tick (median of {repeats}){verdict}; one FCL "
-        f"distance query {query * 1e6:.1f} us (tick / query {tick / query:.1f})"
+        f"    {tick * 1e6:7.1f} us CPU per tick (median of {repeats}){verdict}; the Python loop "
+        f"{tick_py * 1e6:.1f} us (x{tick_py / tick:.2f}); one FCL distance query "
+        f"{query * 1e6:.1f} us (tick / query {tick / query:.1f})"
     )
     print(
-        f"    split (us, one instrumented loop of {ticks} ticks, {total / ticks * 1e6:.1f} us "
-        "per tick with the timers): "
+        f"    compiled loop's split (us, one instrumented loop of {c_ticks} ticks, "
+        f"{c_total * 1e6:.1f} us per tick with the timers; {c_compiled} ticks compiled, "
+        f"{c_ticks - c_compiled} in the Python loop; {c_sensing} sensing and {c_nearest} "
+        "clearance list refreshes): " + ", ".join(f"{k} {v * 1e6:.1f}" for k, v in c_parts.items())
+    )
+    print(
+        f"    Python loop's split (us, one instrumented loop of {ticks} ticks, "
+        f"{total / ticks * 1e6:.1f} us per tick with the timers): "
         + ", ".join(f"{k} {v / ticks * 1e6:.1f}" for k, v in parts.items())
     )
     base = held["neither"][0]

@@ -8,6 +8,12 @@ tick count, its metrics and one SHA-256 per recorded column (the column's float6
 compiled one can be compared with it bit for bit
 (``tests/robots/quad/test_quad_reference.py``). Run this module as a script to (re)write that
 file from the code it is run with.
+
+The ``clearance`` column (and the minimum clearance metrics) was re-recorded when the loop's
+recorded clearance became the compiled distance of the nearest piece
+(``World.clearance_distance``) instead of FCL's value: every other column, status and tick
+count stayed the same bit for bit; the clearances moved at 8,678 of the 22,806 ticks, by at
+most 1.8e-15 m.
 """
 
 from __future__ import annotations

@@ -3,7 +3,9 @@
 ``QuadLoop`` runs the chapter-5 controller through one kernel call per tick
 (``tick_kernel.sense_and_control``) on a world without moving obstacles; a sensor of any other
 type takes the Python path (``QuadObstacleSensor.sense``, ``QuadSharedController.step``). Both
-fly the same seeded field here; every recorded column must be the same bytes.
+fly the same seeded field here, in the Python loop (the whole-run compiled loop, which calls
+the same kernel, is ``test_quad_fast_loop.py``'s); every recorded column must be the same
+bytes.
 """
 
 from __future__ import annotations
@@ -75,6 +77,7 @@ def _fly(spec: MapSpec, sensor_type: type[QuadObstacleSensor]) -> QuadResult:
         disturbance=InputDisturbance(alpha=run.model.alpha),
         rng=np.random.default_rng(7),
         config=QuadSimConfig(dt=run.dt, duration=run.duration),
+        compiled=False,  # one kernel call per tick (the whole-run loop: test_quad_fast_loop)
     )
 
 
