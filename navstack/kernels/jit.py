@@ -39,11 +39,12 @@ _IMPORT = re.compile(r"^from (navstack(?:\.\w+)*) import", re.MULTILINE)
 
 def source_key(root: Path = _PACKAGE) -> str:
     """A hash (16 hex digits) of every module under ``root`` (the navstack package folder)
-    that defines a kernel, and of the navstack modules those import from."""
+    that defines a kernel (:func:`kernel` or :func:`ieee_kernel`), and of the navstack
+    modules those import from."""
     files: set[Path] = set()
     for path in root.rglob("*.py"):
         text = path.read_text(encoding="utf-8")
-        if "@kernel" not in text:
+        if "@kernel" not in text and "@ieee_kernel" not in text:
             continue
         files.add(path)
         for mod in _IMPORT.findall(text):

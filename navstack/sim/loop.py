@@ -301,7 +301,8 @@ class LoopRobot(Protocol[S, R]):
 
 @runtime_checkable
 class FastForward(Protocol):
-    """A loop robot that can run ticks in compiled code (the unicycle's fast path)."""
+    """A loop robot that can run ticks in compiled code (the unicycle's and the quad-rotor's
+    compiled loops, ``robots/*/fast.py``)."""
 
     def fast_forward(self, sim: Simulation[Any, Any]) -> int:
         """Run compiled ticks from ``sim``'s next tick until one needs the Python loop;

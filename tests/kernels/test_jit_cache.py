@@ -20,6 +20,9 @@ def _tree(root: Path) -> Path:
         "@kernel\ndef f(x):\n    return x + SLACK\n"
     )
     (pkg / "plain.py").write_text("X = 1\n")
+    (pkg / "ieee.py").write_text(
+        "from navstack.kernels.jit import ieee_kernel\n@ieee_kernel\ndef g(x):\n    return 1 / x\n"
+    )
     return pkg
 
 
@@ -32,7 +35,11 @@ def test_key_changes_with_a_kernel_module_and_what_it_imports_only(tmp_path: Pat
     k1 = source_key(pkg)
     assert k1 != k0
     (pkg / "caller.py").write_text((pkg / "caller.py").read_text() + "# edited\n")
-    assert source_key(pkg) not in (k0, k1)
+    k2 = source_key(pkg)
+    assert k2 not in (k0, k1)
+    # a module of IEEE-division kernels only (the quad-rotor's) counts as a kernel module
+    (pkg / "ieee.py").write_text((pkg / "ieee.py").read_text() + "# edited\n")
+    assert source_key(pkg) not in (k0, k1, k2)
 
 
 def test_cache_dir_honours_numba_cache_dir(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
