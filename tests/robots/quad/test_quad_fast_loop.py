@@ -20,6 +20,7 @@ import pytest
 
 from navstack.mission import plan_map
 from navstack.planning.config import PlannerConfig
+from navstack.robots.quad import fast
 from navstack.robots.quad.kind import QuadKind
 from navstack.robots.quad.loop import QuadLoop, QuadSimConfig, RigidPlant, TranslationalPlant
 from navstack.robots.quad.plant import RigidBodyPlant
@@ -127,12 +128,25 @@ def test_static_goal_compiled_equals_python() -> None:
     assert wf.nearest_list.refreshes == ws.nearest_list.refreshes > 1
 
 
-def test_run_quad_compiled_equals_python() -> None:
-    spec, run = scenario("fig6_7", seed=1)
-    fast = run_quad(spec, run, compiled=True)
-    slow = run_quad(spec, run, compiled=False)
-    _same(fast, slow)
-    assert fast.status is ExitStatus.REACHED_GOAL
+def test_run_quad_compiled_equals_python(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The public path (``run_quad``, as the CLI, missions and Monte Carlo trials call it)
+    takes the compiled loop for the translational plant."""
+    spec, run = scenario("fig6_7", seed=1, plant="translational")
+    ran = [0]
+    kernel = fast.run_ticks
+
+    def counted(*args: Any) -> int:
+        done = int(kernel(*args))
+        ran[0] += done
+        return done
+
+    monkeypatch.setattr(fast, "run_ticks", counted)
+    compiled = run_quad(spec, run, compiled=True)
+    assert ran[0] == compiled.ticks - 1
+    python = run_quad(spec, run, compiled=False)
+    assert ran[0] == compiled.ticks - 1  # none in the Python loop's run
+    _same(compiled, python)
+    assert compiled.status is ExitStatus.REACHED_GOAL
 
 
 def _plan(spec: MapSpec, seed: int) -> Any:
