@@ -58,6 +58,14 @@ NEAREST_GAP = 1e-9
 """Margin beyond the nearest candidate's distance that :meth:`World.clearance_distance`'s
 neighbour list must cover, m (the kernels agree with FCL to ~1e-14 m)."""
 
+NEAREST_SKIN = 2.0
+"""Skin of :meth:`World.clearance_distance`'s neighbour list, m (the sensing list's is
+:data:`~navstack.world.neighbours.DEFAULT_SKIN`). Its value changes no clearance, only how often
+the list is refreshed (each refresh a stop of the quad-rotor's compiled loop: a broad phase and
+a kernel call) against how many candidates every query evaluates (tens of nanoseconds each):
+the list lasts until the robot has used up the skin, so four times the sensing skin refreshes
+about a quarter as often."""
+
 
 @dataclass(frozen=True, slots=True)
 class Clearance:
@@ -325,7 +333,7 @@ class World:
         """Every piece-table row, shape (n,) (an index list for the batch kernels)."""
         self.neighbours = NeighbourList(self._broad, n, self.max_speed, DEFAULT_SKIN)
         """The neighbour list :meth:`within` draws its candidate pieces from."""
-        self.nearest_list = NeighbourList(self._broad, n, self.max_speed, DEFAULT_SKIN)
+        self.nearest_list = NeighbourList(self._broad, n, self.max_speed, NEAREST_SKIN)
         """The neighbour list :meth:`clearance_distance` draws the nearest piece from (its
         range: the clearance FCL measured where it was last refreshed)."""
         self._near_origin = np.zeros(3)
@@ -549,10 +557,11 @@ class World:
 
         In 3-D the nearest piece is drawn from :attr:`nearest_list`
         (:func:`~navstack.kernels.batch.nearest_covered`: the list provably holds it). When it
-        does not, FCL's broad phase gives the nearest distance ``d`` (one manager query) and the
-        list is refreshed at ``p`` with range ``max(d, 0) + 2 NEAREST_GAP``; the compiled
-        distances (within 1e-14 m of FCL's, ``tests/kernels``) then decide again, and only if
-        the list still cannot show its nearest piece is every piece evaluated. The closed loop
+        does not, the list is refreshed at ``p`` with range ``max(d, 0) + 2 NEAREST_GAP``,
+        ``d`` the nearest of its old candidates (no nearer than the nearest piece; with none,
+        FCL's broad phase distance); the compiled distances (within 1e-14 m of FCL's,
+        ``tests/kernels``) then decide again, and only if the list still cannot show its
+        nearest piece is every piece evaluated. The closed loop
         records this value as the clearance, so that its compiled and its Python ticks agree
         bit for bit (:meth:`clearance` is FCL's own answer, the reference).
         """
@@ -565,10 +574,12 @@ class World:
         row, d = self._nearest_listed(q)
         if row >= 0:
             return d
-        self._place(self._query, q)
-        data = fcl.DistanceData(self._dist_req, fcl.DistanceResult())
-        self._manager.distance(self._query, data, fcl.defaultDistanceCallback)
-        reach = max(float(data.result.min_distance) + _QUERY_RADIUS, 0.0) + 2.0 * NEAREST_GAP
+        if not math.isfinite(d):  # no candidate to go by: FCL's broad phase says how far
+            self._place(self._query, q)
+            data = fcl.DistanceData(self._dist_req, fcl.DistanceResult())
+            self._manager.distance(self._query, data, fcl.defaultDistanceCallback)
+            d = float(data.result.min_distance) + _QUERY_RADIUS
+        reach = max(d, 0.0) + 2.0 * NEAREST_GAP
         nbl = self.nearest_list
         nbl.refresh((float(q[0]), float(q[1]), float(q[2])), reach, self.time)
         row, d = self._nearest_listed(q)
