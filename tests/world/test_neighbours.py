@@ -143,3 +143,23 @@ def test_a_static_world_reuses_the_list_until_the_robot_moves_half_a_metre() -> 
     assert world.neighbours.refreshes == 1
     assert world.within((3.6, 0.0), 3.0)[0].distance == pytest.approx(2.6)
     assert world.neighbours.refreshes == 2
+
+
+@pytest.mark.parametrize("moving", [False, True])
+def test_clearance_distance_follows_moving_pieces_bit_for_bit(moving: bool) -> None:
+    """The clearance's nearest list (``World.clearance_distance``) on a walk through a 3-D
+    world, its obstacles moving or not: the smallest compiled piece distance where every
+    piece stands now, bit for bit, FCL's to 1e-9 m, with the list reused."""
+    rng = np.random.default_rng(7 + moving)
+    world = _world(rng, 3, 25, moving)
+    p = rng.uniform(0.0, SIDE[3], 3)
+    t = 0.0
+    for _ in range(600):
+        p = np.clip(p + rng.normal(0.0, 0.02, 3), -2.0, SIDE[3] + 2.0)
+        t += 0.01
+        world.set_time(t)
+        d = world.clearance_distance(p)
+        assert d == world.nearest_distance(p)
+        ref = world.clearance(tuple(float(x) for x in p))
+        assert ref is not None and d == pytest.approx(ref.distance, abs=1e-9)
+    assert world.nearest_list.refreshes < 600 / 3
