@@ -31,6 +31,8 @@ import pytest
 
 from navstack.yamlsafe import load_yaml
 
+pytestmark = pytest.mark.slow  # a long sweep: run with -m slow (pyproject's markers)
+
 ROOT = Path(__file__).resolve().parents[1]
 CORPUS = ROOT / "tests" / "data" / "hostile"
 CASES: list[dict[str, Any]] = load_yaml((CORPUS / "cases.yaml").read_text(encoding="utf-8"))  # type: ignore[assignment]

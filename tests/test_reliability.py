@@ -297,6 +297,7 @@ def _alive(pid: int) -> bool:
     return "State:\tZ" not in state
 
 
+@pytest.mark.slow  # waits on real worker processes: run with -m slow
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP])
 def test_sigterm_and_sighup_stop_the_workers_and_keep_what_finished(
     signum: int, tmp_path: Path

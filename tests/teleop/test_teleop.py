@@ -469,6 +469,7 @@ def show(*args, **kwargs):
 '''
 
 
+@pytest.mark.slow  # fires the window's timer in real time: run with -m slow
 def test_live_session_through_pyplot_replays_from_its_session_keys(tmp_path: Path) -> None:
     """``navstack teleop MAP`` without --script, on a stand-in GUI backend that presses keys
     and fires the timer in real time: the run ends when the window closes, and the keys it

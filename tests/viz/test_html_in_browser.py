@@ -25,9 +25,12 @@ ROOT = Path(__file__).resolve().parents[2]
 REPORTS = sorted((ROOT / "experiments" / "montecarlo" / "reports").glob("*/report.html"))
 CHROMIUM = next((p for p in (shutil.which(n) for n in ("chromium", "chromium-browser")) if p), None)
 
-pytestmark = pytest.mark.skipif(
-    CHROMIUM is None, reason="headless Chromium is not installed (Debian's chromium package)"
-)
+pytestmark = [
+    pytest.mark.slow,  # a long sweep: run with -m slow (pyproject's markers)
+    pytest.mark.skipif(
+        CHROMIUM is None, reason="headless Chromium is not installed (Debian's chromium package)"
+    ),
+]
 
 PROBE = """<script>
 window.addEventListener("load", () => {

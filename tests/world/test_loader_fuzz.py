@@ -38,6 +38,8 @@ from navstack.reproduce.spec import load_experiment, parse_experiment
 from navstack.teleop.keys import load_key_script, parse_key_script
 from navstack.world.mapfile import load_map, parse_map
 
+pytestmark = pytest.mark.slow  # a long sweep: run with -m slow (pyproject's markers)
+
 ROOT = Path(__file__).resolve().parents[2]
 _ENV = os.environ.get("NAVSTACK_HYPOTHESIS_EXAMPLES")
 EXAMPLES = int(_ENV) if _ENV else 150

@@ -547,5 +547,6 @@ class FastLoop:
 
 
 _NO_PATH = np.zeros((1, 2))
+_NO_PATH.setflags(write=False)  # read-only, as a follower's vertices: one compiled signature
 _NO_CUM = np.zeros(1)
 _NO_FOLLOW = np.zeros(6)

@@ -65,6 +65,8 @@ from navstack.world import World
 from navstack.world.mapfile import load_map
 from navstack.world.spec import MapSpec
 
+pytestmark = pytest.mark.slow  # a long sweep: run with -m slow (pyproject's markers)
+
 MAPS = Path(__file__).resolve().parents[3] / "maps"
 
 
