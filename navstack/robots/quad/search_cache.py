@@ -28,11 +28,15 @@ from numpy.typing import NDArray
 from navstack.kernels.jit import ieee_kernel
 from navstack.robots.quad.search_kernel import (
     R_KIND,
+    R_SHIFTED,
+    R_SPACING,
     SPHERE,
     SPHERE_FRACTIONS,
     _first_min,
     coarse,
+    coarse_at_most,
     margins,
+    margins_pruned,
     refine_samples,
     signed_distance,
 )
@@ -51,7 +55,9 @@ C_COUNT = 13  # number of coarse samples
 C_POINT = 14  # 3 entries: the 1 cm refinement
 C_MARGIN = 17
 C_DIST = 18
-C_SIZE = 19
+C_DIRECT = 19  # 1: the coarse samples are the region's own (a box not shifted), not copied
+C_PARTIAL = 20  # 1: some margins were pruned (inf; see search_kernel.margins_pruned)
+C_SIZE = 21
 
 REFINE_STARTS = 1
 REFINE_TOL = 1e-2
@@ -117,15 +123,20 @@ def cached_search(
         row[C_SD] = sd
         row[C_NEAR], row[C_NEAR + 1], row[C_NEAR + 2] = near[0], near[1], near[2]
         if sd > 0.0:
-            pts, h = coarse(prm, samples, q)
-            g, d = margins(q, w, pts, u_max, alpha)
-            n = g.shape[0]
-            points[o : o + n] = pts
-            gs[o : o + n] = g
-            ds[o : o + n] = d
+            direct = prm[R_KIND] != SPHERE and prm[R_SHIFTED] == 0.0
+            if direct:  # coarse() would hand back the samples themselves
+                pts, h = samples, prm[R_SPACING]
+            else:
+                pts, h = coarse(prm, samples, q)
+            n = pts.shape[0]
+            if not direct:
+                points[o : o + n] = pts
+            pruned = margins_pruned(q, w, pts, u_max, alpha, math.inf, gs[o : o + n], ds[o : o + n])
             row[C_H] = h
-            row[C_FIRST] = _first_min(g)
+            row[C_FIRST] = _first_min(gs[o : o + n])
             row[C_COUNT] = n
+            row[C_DIRECT] = 1.0 if direct else 0.0
+            row[C_PARTIAL] = 1.0 if pruned else 0.0
         for i in range(3):
             row[C_KEY + i] = q[i]
             row[C_KEY + 3 + i] = w[i]
@@ -134,18 +145,44 @@ def cached_search(
     if sd <= 0.0:
         return row[C_NEAR : C_NEAR + 3].copy(), sd, sd, 0.0
     h = row[C_H]
+    n = int(row[C_COUNT])
+    src = samples if row[C_DIRECT] != 0.0 else points[o : o + n]
     if not refine:
-        k = o + int(row[C_FIRST])
-        return points[k].copy(), gs[k], ds[k], h
+        k = int(row[C_FIRST])
+        return src[k].copy(), gs[o + k], ds[o + k], h
     kept = starts == REFINE_STARTS and tol == REFINE_TOL
     if kept and row[C_STATE] == 2.0:
         return row[C_POINT : C_POINT + 3].copy(), row[C_MARGIN], row[C_DIST], h
-    n = int(row[C_COUNT])
-    pt, g1, d1, h1 = refine_samples(
-        prm, q, w, u_max, alpha, points[o : o + n], gs[o : o + n], h, starts, tol
-    )
+    if starts != 1 and row[C_PARTIAL] != 0.0:  # more than the first minimum is looked at
+        g_all, d_all = margins(q, w, src, u_max, alpha)
+        gs[o : o + n] = g_all
+        ds[o : o + n] = d_all
+        row[C_PARTIAL] = 0.0
+    pt, g1, d1, h1 = refine_samples(prm, q, w, u_max, alpha, src, gs[o : o + n], h, starts, tol)
     if kept:
         row[C_POINT], row[C_POINT + 1], row[C_POINT + 2] = pt[0], pt[1], pt[2]
         row[C_MARGIN], row[C_DIST] = g1, d1
         row[C_STATE] = 2.0
     return pt, g1, d1, h1
+
+
+@ieee_kernel
+def cached_at_most(
+    cache: Cache,
+    c: int,
+    prm: Array,
+    samples: Array,
+    q: Array,
+    w: Array,
+    u_max: Array,
+    alpha: float,
+    cap: float,
+) -> tuple[Array, float, float, float]:
+    """The coarse search of candidate row ``c`` at ``(q, w)`` where its margin is at most
+    ``cap`` (m): from the memo if it holds that state, else
+    :func:`~navstack.robots.quad.search_kernel.coarse_at_most` (not stored: its pruned
+    margins answer only that question). ``(point, margin, distance, spacing)``, the
+    unpruned search's bits when the margin is at most ``cap``."""
+    if _holds(cache[0][c], q, w):
+        return cached_search(cache, c, prm, samples, q, w, u_max, alpha, False, 2, 5e-5)
+    return coarse_at_most(prm, samples, q, w, u_max, alpha, cap)

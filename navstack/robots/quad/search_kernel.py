@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 from navstack.kernels.jit import ieee_kernel
 
 Array = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
 
 EPS = 1e-12
 """Smallest length divided by, m."""
@@ -95,6 +96,31 @@ def shifted_params(base: Array, offset: Array) -> Array:
 
 
 @ieee_kernel
+def _max_ratio(w0: float, w1: float, w2: float, u0: float, u1: float, u2: float) -> float:
+    """``max(abs(w0 / u0), abs(w1 / u1), abs(w2 / u2))``, the same bits, with one division
+    where the largest ratio is clear.
+
+    ``abs(w / u)`` is ``|w| / |u|`` exactly (rounding is symmetric). Rounding is monotone, so
+    ``fl(a) > fl(b)`` implies ``a > b``: a strict ``fl(|w_i| |u_j|) > fl(|w_j| |u_i|)`` proves
+    the exact ratio ``|w_i| / |u_i|`` above ``|w_j| / |u_j|``, hence its rounded quotient at
+    least as large, and the maximum of the rounded quotients is that quotient. Otherwise (a
+    tie of the products, a zero or NaN): the three divisions.
+    """
+    a0, a1, a2 = abs(w0), abs(w1), abs(w2)
+    b0, b1, b2 = abs(u0), abs(u1), abs(u2)
+    p01, p10 = a0 * b1, a1 * b0
+    p02, p20 = a0 * b2, a2 * b0
+    p12, p21 = a1 * b2, a2 * b1
+    if p01 > p10 and p02 > p20:
+        return a0 / b0
+    if p10 > p01 and p12 > p21:
+        return a1 / b1
+    if p20 > p02 and p21 > p12:
+        return a2 / b2
+    return max(abs(w0 / u0), abs(w1 / u1), abs(w2 / u2))
+
+
+@ieee_kernel
 def margin_at(
     p: Array, v: Array, speed: float, q0: float, q1: float, q2: float, u_max: Array, alpha: float
 ) -> tuple[float, float]:
@@ -105,7 +131,7 @@ def margin_at(
     d = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
     inv_d = 1.0 / max(d, EPS)
     # 1 / ||U_k,max|| = max_i |e_i| / u_i (Fig 5.1), e = w / d
-    inv_u = max(abs(w0 / u_max[0]), abs(w1 / u_max[1]), abs(w2 / u_max[2])) * inv_d
+    inv_u = _max_ratio(w0, w1, w2, u_max[0], u_max[1], u_max[2]) * inv_d
     toward = (w0 * v[0] + w1 * v[1] + w2 * v[2]) * inv_d  # ||v|| cos θ_k
     if toward > 0.0:
         if alpha > 0.0:
@@ -135,6 +161,142 @@ def margins(p: Array, v: Array, points: Array, u_max: Array, alpha: float) -> tu
     for k in range(n):
         g[k], d[k] = margin_at(p, v, speed, points[k, 0], points[k, 1], points[k, 2], u_max, alpha)
     return g, d
+
+
+PRUNE_SLACK = 1e-6
+"""Absolute slack of the braking-ball test of :func:`margins_pruned`, m (the rounding of a
+margin or of a distance to the ball is below 1e-9 m for coordinates under 1e3 m)."""
+
+PRUNE_REACH = 1e3
+"""Largest coordinate magnitude (m) and speed (m/s) at which :func:`margins_pruned` prunes."""
+
+
+@ieee_kernel
+def braking_ball(v: Array, u_max: Array, alpha: float) -> tuple[float, float]:
+    """``(κ, ρ)`` of the ball that holds every surface point with margin ``g_k <= c``:
+    centre ``p + κ v / 2``, radius ``ρ + max(c, 0)`` (``κ = ||v|| / (2 D)``, ``ρ = κ ||v||
+    / 2``, ``D = min_i |u_i| - max(alpha, 0)``, the smallest ``||U_k,max|| - α`` of
+    :func:`margin_at`); ``κ = -1`` where the ball is not used (``alpha > D``, a zero limit,
+    a speed above :data:`PRUNE_REACH` or not finite).
+
+    With ``x = q - p``: ``g_k <= c`` gives ``||x||² - c ||x|| <= κ (v · x)⁺`` (the brake term
+    of :func:`margin_at` is at most ``||v|| (v · x)⁺ / (2 D ||x||)``), i.e. ``R² <= c ||x|| +
+    ρ²`` with ``R = ||x - κ v / 2||``; for ``c >= 0``, ``||x|| <= R + ρ`` gives ``R <= ρ +
+    c``; for ``c < 0`` the same at ``c = 0``. Contrapositive: ``R > ρ + max(c, 0)`` implies
+    ``g_k > c``, and more: ``g_k >= R - ρ``.
+    """
+    u_min = min(abs(u_max[0]), abs(u_max[1]), abs(u_max[2]))
+    a = max(alpha, 0.0)
+    speed = speed_of(v)
+    if not (u_min > 0.0 and a <= 0.5 * u_min and speed <= PRUNE_REACH):
+        return -1.0, 0.0
+    k = speed / (2.0 * (u_min - a))
+    return k, 0.5 * k * speed
+
+
+@ieee_kernel
+def margins_pruned(
+    p: Array,
+    v: Array,
+    points: Array,
+    u_max: Array,
+    alpha: float,
+    cap: float,
+    g: Array,
+    d: Array,
+) -> bool:
+    """:func:`margins` of the rows of ``points`` (shape (n, 3)) into ``g`` and ``d`` (shape
+    (n,)), except for rows shown to have a margin above ``min(cap, the smallest margin so
+    far)`` (m): those get ``inf`` in both. Returns whether any row was pruned.
+
+    With ``cap = inf`` the first smallest entry of ``g`` (``_first_min``: index, value, its
+    ``d``) is the unpruned one's. With a finite ``cap``: the same where the unpruned minimum
+    is at most ``cap``; otherwise the minimum of ``g`` is above ``cap`` too.
+
+    Proof: the row nearest the centre of the braking ball (:func:`braking_ball`) is evaluated
+    first (``cap = inf``), then the rows in order; ``c`` is ``min(cap, smallest margin so
+    far)``. A row at distance ``R`` from the ball's centre with ``R > (ρ + max(c, 0)) (1 +
+    1e-12) +`` :data:`PRUNE_SLACK` has an exact margin ``>= R - ρ > c + 1e-6`` m, and its
+    computed margin differs from the exact one by under ``1e-9 + 1e-14 ρ`` m (coordinates and
+    speed below :data:`PRUNE_REACH`, ``alpha`` at most half the smallest limit: no division
+    near zero), so it is
+    above ``c``: not the first minimum, and not NaN (its inputs are finite). Every evaluated
+    row gets :func:`margin_at`'s bits.
+    """
+    n = points.shape[0]
+    speed = speed_of(v)
+    kappa, rho = braking_ball(v, u_max, alpha)
+    ok = kappa >= 0.0 and n > 0
+    if ok:
+        for i in range(3):
+            if not (abs(p[i]) <= PRUNE_REACH):
+                ok = False
+    if not ok:
+        for k in range(n):
+            g[k], d[k] = margin_at(
+                p, v, speed, points[k, 0], points[k, 1], points[k, 2], u_max, alpha
+            )
+        return False
+    c0 = p[0] + 0.5 * kappa * v[0]
+    c1 = p[1] + 0.5 * kappa * v[1]
+    c2 = p[2] + 0.5 * kappa * v[2]
+    first = -1
+    inc = cap if cap < math.inf else math.inf  # NaN: no cap
+    if not (cap < math.inf):  # the incumbent from the row nearest the centre
+        first = 0
+        near = math.inf
+        for k in range(n):
+            x0, x1, x2 = points[k, 0] - c0, points[k, 1] - c1, points[k, 2] - c2
+            r2 = x0 * x0 + x1 * x1 + x2 * x2
+            if r2 < near:
+                near = r2
+                first = k
+        g[first], d[first] = margin_at(
+            p, v, speed, points[first, 0], points[first, 1], points[first, 2], u_max, alpha
+        )
+        if g[first] < inc:
+            inc = g[first]
+    reach = PRUNE_REACH * PRUNE_REACH
+    thr = (rho + max(inc, 0.0)) * (1.0 + 1e-12) + PRUNE_SLACK
+    thr2 = thr * thr  # inf without a finite incumbent: nothing pruned
+    pruned = False
+    for k in range(n):
+        if k == first:
+            continue
+        q0, q1, q2 = points[k, 0], points[k, 1], points[k, 2]
+        x0, x1, x2 = q0 - c0, q1 - c1, q2 - c2
+        r2 = x0 * x0 + x1 * x1 + x2 * x2
+        if thr2 < r2 and r2 < reach:
+            g[k] = math.inf
+            d[k] = math.inf
+            pruned = True
+            continue
+        gk, dk = margin_at(p, v, speed, q0, q1, q2, u_max, alpha)
+        g[k], d[k] = gk, dk
+        if gk < inc:
+            inc = gk
+            thr = (rho + max(inc, 0.0)) * (1.0 + 1e-12) + PRUNE_SLACK
+            thr2 = thr * thr
+    return pruned
+
+
+@ieee_kernel
+def coarse_at_most(
+    prm: Array, samples: Array, p: Array, v: Array, u_max: Array, alpha: float, cap: float
+) -> tuple[Array, float, float, float]:
+    """:func:`closest_point` with ``refine=False`` where its margin is at most ``cap`` (m):
+    the same bits; otherwise a margin above ``cap`` (possibly ``inf``; the point is then
+    any) (:func:`margins_pruned`)."""
+    sd, near = signed_distance(prm, p)
+    if sd <= 0.0:
+        return near, sd, sd, 0.0
+    pts, h = coarse(prm, samples, p)
+    n = pts.shape[0]
+    g = np.empty(n)
+    d = np.empty(n)
+    margins_pruned(p, v, pts, u_max, alpha, cap, g, d)
+    k = _first_min(g)
+    return pts[k].copy(), g[k], d[k], h
 
 
 # -- region surfaces ------------------------------------------------------------------------
@@ -451,6 +613,20 @@ def closest_point(
 
 
 @ieee_kernel
+def _next_in_order(g: Array, taken: BoolArray) -> int:
+    """The next entry of a stable argsort of ``g`` (NaN last) among those not ``taken``
+    (marked taken): the first smallest."""
+    k = -1
+    for i in range(g.shape[0]):
+        if taken[i]:
+            continue
+        if k < 0 or g[i] < g[k] or (math.isnan(g[k]) and not math.isnan(g[i])):
+            k = i
+    taken[k] = True
+    return k
+
+
+@ieee_kernel
 def refine_samples(
     prm: Array,
     p: Array,
@@ -467,27 +643,18 @@ def refine_samples(
     3), m), their margins ``g`` (shape (n,), m) and spacing ``h`` (m): ``(point, margin,
     distance, spacing)``."""
     n = g.shape[0]
-    # the first 4 * starts entries of a stable argsort (NaN last)
+    # the first 4 * starts entries of a stable argsort (NaN last), each found when the
+    # selection below first looks at it (with one start, only the first is ever needed)
     want = min(4 * starts, n)
     taken = np.zeros(n, dtype=np.bool_)
-    order = np.empty(want, dtype=np.int64)
-    for j in range(want):
-        k = -1
-        for i in range(n):
-            if taken[i]:
-                continue
-            if k < 0 or g[i] < g[k] or (math.isnan(g[k]) and not math.isnan(g[i])):
-                k = i
-        taken[k] = True
-        order[j] = k
     chosen = np.empty(starts, dtype=np.int64)
-    chosen[0] = order[0]
+    chosen[0] = _next_in_order(g, taken)
     count = 1
     lim = (1.5 * h) * (1.5 * h)
-    for j in range(1, want):
+    for _ in range(1, want):
         if count == starts:
             break
-        k = order[j]
+        k = _next_in_order(g, taken)
         far = True
         for c in range(count):
             x0 = pts[k, 0] - pts[chosen[c], 0]

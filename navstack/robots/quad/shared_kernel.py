@@ -40,7 +40,7 @@ from navstack.robots.quad.laws_kernel import (
     slide_wish,
     tracking,
 )
-from navstack.robots.quad.search_cache import Cache, cached_search, new_cache
+from navstack.robots.quad.search_cache import Cache, cached_at_most, cached_search, new_cache
 from navstack.robots.quad.search_kernel import (
     R_CENTER,
     R_SHIFTED,
@@ -262,7 +262,12 @@ def worst_point(
         if clear[c] - c_shift > c_rad + max(min(threshold, best), 0.0) + r:
             continue
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
-        pt, g, d, h = cached_search(cache, c, params[c], smp, q, w, u_max, a_max, False, 2, 5e-5)
+        if mode == ANY:  # only whether the margin is at most the threshold counts
+            pt, g, d, h = cached_at_most(cache, c, params[c], smp, q, w, u_max, a_max, threshold)
+        else:
+            pt, g, d, h = cached_search(
+                cache, c, params[c], smp, q, w, u_max, a_max, False, 2, 5e-5
+            )
         if mode == ANY:
             # the COARSE result keeps the first candidate's margin if that is NaN (no later
             # one compares below it), else the smallest: this one decides it already
