@@ -183,7 +183,7 @@ def braking_ball(v: Array, u_max: Array, alpha: float) -> tuple[float, float]:
     of :func:`margin_at` is at most ``||v|| (v · x)⁺ / (2 D ||x||)``), i.e. ``R² <= c ||x|| +
     ρ²`` with ``R = ||x - κ v / 2||``; for ``c >= 0``, ``||x|| <= R + ρ`` gives ``R <= ρ +
     c``; for ``c < 0`` the same at ``c = 0``. Contrapositive: ``R > ρ + max(c, 0)`` implies
-    ``g_k > c``, and more: ``g_k >= R - ρ``.
+    ``g_k > c``, and more: ``g_k >= R - ρ`` wherever ``R >= ρ``.
     """
     u_min = min(abs(u_max[0]), abs(u_max[1]), abs(u_max[2]))
     a = max(alpha, 0.0)
