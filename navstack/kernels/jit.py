@@ -35,15 +35,17 @@ F = TypeVar("F", bound=Callable[..., Any])
 
 _PACKAGE = Path(__file__).resolve().parents[1]
 _IMPORT = re.compile(r"^from (navstack(?:\.\w+)*) import", re.MULTILINE)
+_DECORATOR = re.compile(r"^@(?:ieee_)?kernel\b", re.MULTILINE)
 
 
 def source_key(root: Path = _PACKAGE) -> str:
     """A hash (16 hex digits) of every module under ``root`` (the navstack package folder)
-    that defines a kernel, and of the navstack modules those import from."""
+    that defines a kernel (``@kernel`` or ``@ieee_kernel``), and of the navstack modules
+    those import from."""
     files: set[Path] = set()
     for path in root.rglob("*.py"):
         text = path.read_text(encoding="utf-8")
-        if "@kernel" not in text:
+        if not _DECORATOR.search(text):  # @kernel or @ieee_kernel
             continue
         files.add(path)
         for mod in _IMPORT.findall(text):

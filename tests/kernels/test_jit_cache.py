@@ -40,3 +40,13 @@ def test_cache_dir_honours_numba_cache_dir(tmp_path: Path, monkeypatch: pytest.M
     assert cache_dir("abc") == tmp_path / "abc"
     monkeypatch.delenv("NUMBA_CACHE_DIR")
     assert cache_dir("abc").name == "abc" and cache_dir("abc") != tmp_path / "abc"
+
+
+def test_key_follows_an_ieee_kernel_module(tmp_path: Path) -> None:
+    pkg = _tree(tmp_path)
+    (pkg / "search.py").write_text(
+        "from navstack.kernels.jit import ieee_kernel\n@ieee_kernel\ndef g(x):\n    return x / 2\n"
+    )
+    k0 = source_key(pkg)
+    (pkg / "search.py").write_text((pkg / "search.py").read_text() + "# edited\n")
+    assert source_key(pkg) != k0  # a caller compiled against it must not load stale code
