@@ -371,6 +371,50 @@ def _project_base(prm: Array, x0: float, x1: float, x2: float) -> tuple[float, f
 
 
 @ieee_kernel
+def project_in_place(prm: Array, x: Array) -> None:
+    """:func:`project_point` of each row of ``x`` (shape (n, 3), m), written over it: the
+    same operations in the same order (the region's kind and shift tested once)."""
+    n = x.shape[0]
+    shifted = prm[R_SHIFTED] != 0.0
+    o0, o1, o2 = prm[R_OFFSET], prm[R_OFFSET + 1], prm[R_OFFSET + 2]
+    c0, c1, c2 = prm[R_CENTER], prm[R_CENTER + 1], prm[R_CENTER + 2]
+    if shifted:
+        for k in range(n):
+            x[k, 0], x[k, 1], x[k, 2] = x[k, 0] - o0, x[k, 1] - o1, x[k, 2] - o2
+    if prm[R_KIND] == SPHERE:
+        rho = prm[R_RHO]
+        for k in range(n):
+            w0, w1, w2 = x[k, 0] - c0, x[k, 1] - c1, x[k, 2] - c2
+            nw = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+            s = rho / max(nw, EPS)
+            x[k, 0], x[k, 1], x[k, 2] = c0 + w0 * s, c1 + w1 * s, c2 + w2 * s
+    else:
+        r = R_ROT
+        h0, h1, h2 = prm[R_HALF], prm[R_HALF + 1], prm[R_HALF + 2]
+        grow = prm[R_RHO]
+        for k in range(n):
+            a0, a1, a2 = x[k, 0] - c0, x[k, 1] - c1, x[k, 2] - c2
+            l0 = a0 * prm[r] + a1 * prm[r + 3] + a2 * prm[r + 6]  # _to_local
+            l1 = a0 * prm[r + 1] + a1 * prm[r + 4] + a2 * prm[r + 7]
+            l2 = a0 * prm[r + 2] + a1 * prm[r + 5] + a2 * prm[r + 8]
+            n0, n1, n2 = _clip(l0, -h0, h0), _clip(l1, -h1, h1), _clip(l2, -h2, h2)
+            w0, w1, w2 = l0 - n0, l1 - n1, l2 - n2  # _box_project_local
+            nw = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+            if nw < EPS:
+                b0, b1, b2 = n0 + grow, n1 + 0.0, n2 + 0.0
+            else:
+                s = grow / max(nw, EPS)
+                b0, b1, b2 = n0 + w0 * s, n1 + w1 * s, n2 + w2 * s
+            y0 = b0 * prm[r] + b1 * prm[r + 1] + b2 * prm[r + 2]  # _rotate
+            y1 = b0 * prm[r + 3] + b1 * prm[r + 4] + b2 * prm[r + 5]
+            y2 = b0 * prm[r + 6] + b1 * prm[r + 7] + b2 * prm[r + 8]
+            x[k, 0], x[k, 1], x[k, 2] = y0 + c0, y1 + c1, y2 + c2
+    if shifted:
+        for k in range(n):
+            x[k, 0], x[k, 1], x[k, 2] = x[k, 0] + o0, x[k, 1] + o1, x[k, 2] + o2
+
+
+@ieee_kernel
 def normal_at(prm: Array, q0: float, q1: float, q2: float) -> tuple[float, float, float]:
     """Outward unit normal of the region surface at a surface point."""
     if prm[R_SHIFTED] != 0.0:
@@ -556,17 +600,17 @@ def pattern_search(
             s0, s1, s2 = n1 * t2 - n2 * t1, n2 * t0 - n0 * t2, n0 * t1 - n1 * t0
             a0, a1, a2 = c * t0 + s * s0, c * t1 + s * s1, c * t2 + s * s2
             b0, b1, b2 = c * s0 - s * t0, c * s1 - s * t1, c * s2 - s * t2
+            # two passes (the pattern, then its margins): the same operations per point as
+            # project_point and margin_at, in loops short enough to overlap
             for k in range(npat):
                 e = OFFSETS[k, 0] * step
                 f = OFFSETS[k, 1] * step
-                y0, y1, y2 = project_point(
-                    prm,
-                    q[i, 0] + (e * a0 + f * b0),
-                    q[i, 1] + (e * a1 + f * b1),
-                    q[i, 2] + (e * a2 + f * b2),
-                )
-                cand[k, 0], cand[k, 1], cand[k, 2] = y0, y1, y2
-                gc[k], _ = margin_at(p, v, speed, y0, y1, y2, u_max, alpha)
+                cand[k, 0] = q[i, 0] + (e * a0 + f * b0)
+                cand[k, 1] = q[i, 1] + (e * a1 + f * b1)
+                cand[k, 2] = q[i, 2] + (e * a2 + f * b2)
+            project_in_place(prm, cand)
+            for k in range(npat):
+                gc[k], _ = margin_at(p, v, speed, cand[k, 0], cand[k, 1], cand[k, 2], u_max, alpha)
             j = _first_min(gc)
             q[i, 0], q[i, 1], q[i, 2] = cand[j, 0], cand[j, 1], cand[j, 2]
             best[i] = gc[j]
