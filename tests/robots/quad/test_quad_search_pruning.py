@@ -16,15 +16,22 @@ from navstack.robots.quad import shared_kernel as sk
 from navstack.robots.quad.geometry import make_region
 from navstack.robots.quad.search_cache import cached_search, new_cache
 from navstack.robots.quad.search_kernel import (
+    GRID,
+    OFFSETS,
+    R_CENTER,
     _first_min,
     _max_ratio,
     braking_ball,
     closest_point,
     coarse,
     coarse_at_most,
+    margin_at,
     margins,
     margins_pruned,
+    normal_at,
     pattern_search,
+    project_in_place,
+    project_point,
     refine_samples,
     shifted_params,
 )
@@ -242,3 +249,76 @@ def test_look_ahead_any_decides_as_the_coarse_minimum() -> None:
         assert want == got
         decided += want
     assert 10 < decided < 140
+
+
+def test_projection_in_place_equals_project_point() -> None:
+    rng = np.random.default_rng(18)
+    for params, _ in _regions(rng):
+        x = rng.normal(size=(300, 3)) * rng.uniform(0.2, 4.0)
+        x[:3] = params[R_CENTER : R_CENTER + 3]  # degenerate: the centre itself
+        want = np.array([project_point(params, *row) for row in x])
+        got = x.copy()
+        project_in_place(params, got)
+        assert _bits(got) == _bits(want)
+
+
+def _pattern_reference(
+    prm: np.ndarray,
+    p: np.ndarray,
+    v: np.ndarray,
+    u_max: np.ndarray,
+    alpha: float,
+    q: np.ndarray,
+    best: np.ndarray,
+    h: float,
+    tol: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The pattern search as written before the two passes: one point at a time."""
+    q, best = q.copy(), best.copy()
+    speed = float(np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
+    step, turn = h, 0.0
+    while step > tol:
+        c, s = math.cos(turn), math.sin(turn)
+        turn += 0.7
+        for i in range(q.shape[0]):
+            n0, n1, n2 = normal_at(prm, q[i, 0], q[i, 1], q[i, 2])
+            if abs(n0) < 0.9:
+                t = (n1 * 0.0 - n2 * 0.0, n2 * 1.0 - n0 * 0.0, n0 * 0.0 - n1 * 1.0)
+            else:
+                t = (n1 * 0.0 - n2 * 1.0, n2 * 0.0 - n0 * 0.0, n0 * 1.0 - n1 * 0.0)
+            nt = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
+            t0, t1, t2 = t[0] / nt, t[1] / nt, t[2] / nt
+            s0, s1, s2 = n1 * t2 - n2 * t1, n2 * t0 - n0 * t2, n0 * t1 - n1 * t0
+            a = (c * t0 + s * s0, c * t1 + s * s1, c * t2 + s * s2)
+            b = (c * s0 - s * t0, c * s1 - s * t1, c * s2 - s * t2)
+            cand, gc = [], []
+            for e0, f0 in OFFSETS:
+                e, f = e0 * step, f0 * step
+                y = project_point(
+                    prm,
+                    q[i, 0] + (e * a[0] + f * b[0]),
+                    q[i, 1] + (e * a[1] + f * b[1]),
+                    q[i, 2] + (e * a[2] + f * b[2]),
+                )
+                cand.append(y)
+                gc.append(margin_at(p, v, speed, y[0], y[1], y[2], u_max, alpha)[0])
+            j = _first_min(np.array(gc))
+            q[i] = cand[j]
+            best[i] = gc[j]
+        step /= GRID // 2
+    return q, best
+
+
+@pytest.mark.parametrize("limits", LIMITS)
+def test_two_pass_pattern_search_equals_the_pointwise_one(limits) -> None:
+    u_max, a_max, vmax = limits
+    rng = np.random.default_rng(19)
+    regions = _regions(rng)
+    for trial in range(40):
+        params, smp = regions[trial % len(regions)]
+        p, v = _state(rng, vmax)
+        pts, h = coarse(params, smp, p)
+        g, _ = margins(p, v, pts, u_max, a_max)
+        k = np.argsort(g, kind="stable")[:2]
+        args = (params, p, v, u_max, a_max, pts[k].copy(), g[k].copy(), h, 1e-2)
+        assert _bits(*pattern_search(*args)) == _bits(*_pattern_reference(*args))
