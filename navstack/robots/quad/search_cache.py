@@ -12,6 +12,14 @@ distances, and, once asked for, its refinement with one start to 1 cm. A search 
 state overwrites the slot. Every value returned is the one ``closest_point`` computes from
 the same inputs (the same kernels in the same order), so the memo changes no bit of a search.
 
+The coarse margins are computed by
+:func:`~navstack.robots.quad.search_kernel.margins_pruned`: samples proved above the
+smallest margin (the braking-ball bound) are stored as ``inf`` (``C_PARTIAL``), which leaves
+the first minimum, all a one-start refinement reads, unchanged; a two-start refinement
+recomputes the full margins first. A box's own samples are read in place (``C_DIRECT``).
+:func:`cached_at_most` answers the exit test's look-ahead, which only asks whether a margin
+is at most a threshold, with a search capped there (not stored).
+
 The memo is a tuple of arrays (:func:`new_cache`): ``scalars`` (k, C_SIZE) laid out by the
 ``C_*`` indices, ``offsets`` (k,) each candidate's first row in ``points`` (S, 3), ``g``
 (S,) and ``d`` (S,) (a sphere takes one row per coarse sample, a box one per precomputed

@@ -218,7 +218,9 @@ def worst_point(
     threshold, the only case in which refining can change the decision; ``ANY``: whether
     the ``COARSE`` result's margin is at most ``threshold``, stopping at the first candidate
     that shows it (``W_FOUND`` and ``W_MARGIN`` then decide ``W_MARGIN <= threshold`` as the
-    ``COARSE`` result would; the point is not the worst). The searches go through the
+    ``COARSE`` result would; the point is not the worst; each candidate's coarse search
+    there skips the samples proved above the threshold,
+    :func:`~navstack.robots.quad.search_cache.cached_at_most`). The searches go through the
     tick's memo ``cache`` (:mod:`~navstack.robots.quad.search_cache`).
     """
     out = np.zeros(W_SIZE)
