@@ -179,7 +179,8 @@ def braking_ball(v: Array, u_max: Array, alpha: float) -> tuple[float, float]:
     :func:`margin_at`); ``κ = -1`` where the ball is not used (``alpha > D``, a zero limit,
     a speed above :data:`PRUNE_REACH` or not finite).
 
-    With ``x = q - p``: ``g_k <= c`` gives ``||x||² - c ||x|| <= κ (v · x)⁺`` (the brake term
+    With ``x = q - p``, for the braking margin of (5.2) (with ``α_max``, section 5.1): ``g_k
+    <= c`` gives ``||x||² - c ||x|| <= κ (v · x)⁺`` (the brake term
     of :func:`margin_at` is at most ``||v|| (v · x)⁺ / (2 D ||x||)``), i.e. ``R² <= c ||x|| +
     ρ²`` with ``R = ||x - κ v / 2||``; for ``c >= 0``, ``||x|| <= R + ρ`` gives ``R <= ρ +
     c``; for ``c < 0`` the same at ``c = 0``. Contrapositive: ``R > ρ + max(c, 0)`` implies
