@@ -176,7 +176,8 @@ def braking_ball(v: Array, u_max: Array, alpha: float) -> tuple[float, float]:
     """``(κ, ρ)`` of the ball that holds every surface point with margin ``g_k <= c``:
     centre ``p + κ v / 2``, radius ``ρ + max(c, 0)`` (``κ = ||v|| / (2 D)``, ``ρ = κ ||v||
     / 2``, ``D = min_i |u_i| - max(alpha, 0)``, the smallest ``||U_k,max|| - α`` of
-    :func:`margin_at`); ``κ = -1`` where the ball is not used (``alpha > D``, a zero limit,
+    :func:`margin_at`); ``κ = -1`` where the ball is not used (``alpha`` above half the
+    smallest limit, a zero limit,
     a speed above :data:`PRUNE_REACH` or not finite).
 
     With ``x = q - p``, for the braking margin of (5.2) (with ``α_max``, section 5.1): ``g_k
