@@ -40,7 +40,7 @@ from navstack.robots.quad.laws_kernel import (
     slide_wish,
     tracking,
 )
-from navstack.robots.quad.search_cache import Cache, cached_search, new_cache
+from navstack.robots.quad.search_cache import Cache, cached_at_most, cached_search, new_cache
 from navstack.robots.quad.search_kernel import (
     R_CENTER,
     R_SHIFTED,
@@ -218,7 +218,9 @@ def worst_point(
     threshold, the only case in which refining can change the decision; ``ANY``: whether
     the ``COARSE`` result's margin is at most ``threshold``, stopping at the first candidate
     that shows it (``W_FOUND`` and ``W_MARGIN`` then decide ``W_MARGIN <= threshold`` as the
-    ``COARSE`` result would; the point is not the worst). The searches go through the
+    ``COARSE`` result would; the point is not the worst; each candidate's coarse search
+    there skips the samples proved above the threshold,
+    :func:`~navstack.robots.quad.search_cache.cached_at_most`). The searches go through the
     tick's memo ``cache`` (:mod:`~navstack.robots.quad.search_cache`).
     """
     out = np.zeros(W_SIZE)
@@ -262,7 +264,12 @@ def worst_point(
         if clear[c] - c_shift > c_rad + max(min(threshold, best), 0.0) + r:
             continue
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
-        pt, g, d, h = cached_search(cache, c, params[c], smp, q, w, u_max, a_max, False, 2, 5e-5)
+        if mode == ANY:  # only whether the margin is at most the threshold counts
+            pt, g, d, h = cached_at_most(cache, c, params[c], smp, q, w, u_max, a_max, threshold)
+        else:
+            pt, g, d, h = cached_search(
+                cache, c, params[c], smp, q, w, u_max, a_max, False, 2, 5e-5
+            )
         if mode == ANY:
             # the COARSE result keeps the first candidate's margin if that is NaN (no later
             # one compares below it), else the smallest: this one decides it already
