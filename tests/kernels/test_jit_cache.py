@@ -47,4 +47,3 @@ def test_cache_dir_honours_numba_cache_dir(tmp_path: Path, monkeypatch: pytest.M
     assert cache_dir("abc") == tmp_path / "abc"
     monkeypatch.delenv("NUMBA_CACHE_DIR")
     assert cache_dir("abc").name == "abc" and cache_dir("abc") != tmp_path / "abc"
-
