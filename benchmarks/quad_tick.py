@@ -27,8 +27,11 @@ shared controller (preset ``thesis_sim``, 100 Hz). Reported per N:
   along the surface, ``QuadAvoidanceConfig.slide``), without the slide (the controller before
   issue 14), and with neither, and the ratios to the last.
 
+- the sense-and-control kernel's cost on avoidance ticks and on the others (the Python loop's
+  calls, timed one by one), and from it the cost of an avoidance tick of the compiled loop.
+
 Target: at most 100 us CPU per tick at 100 obstacles (issue 15), printed with whether it
-was met.
+was met, for the mean tick and for an avoidance tick.
 
 Usage::
 
@@ -38,16 +41,18 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import statistics
 import time
+from collections.abc import Iterator
 from dataclasses import replace
 from typing import Any
 
 import numpy as np
 from cpu_timing import per_call, timed
 
-from navstack.robots.quad import fast, tick_kernel
+from navstack.robots.quad import fast, shared_kernel, tick_kernel
 from navstack.robots.quad.fast import FastLoop
 from navstack.robots.quad.laws import QuadAvoidanceConfig, StaticGoal
 from navstack.robots.quad.loop import QuadLoop, QuadSimConfig, TranslationalPlant, simulate_quad
@@ -183,6 +188,27 @@ def compiled_split(
     )
 
 
+@contextlib.contextmanager
+def kernel_by_mode(out: dict[bool, list[float]]) -> Iterator[None]:
+    """While active, append the CPU time (s) of each ``tick_kernel.sense_and_control`` call to
+    ``out[True]`` when the tick it computed is in avoidance (ζ = 1), else to ``out[False]``."""
+    inner = tick_kernel.sense_and_control
+
+    def wrapper(*args: Any) -> Any:
+        t0 = time.process_time()
+        result = inner(*args)
+        spent = time.process_time() - t0
+        if result[0] != tick_kernel.NEEDS_REFRESH:  # a call that stopped for a refresh
+            out[bool(args[-1][shared_kernel.O_ZETA] == 1.0)].append(spent)
+        return result
+
+    tick_kernel.sense_and_control = wrapper  # type: ignore[assignment]
+    try:
+        yield
+    finally:
+        tick_kernel.sense_and_control = inner
+
+
 def measure(n: int, repeats: int) -> None:
     spec = field(n)
     run = QuadRunSpec(preset="thesis_sim", duration=60.0)
@@ -194,7 +220,9 @@ def measure(n: int, repeats: int) -> None:
 
     # split of a tick of the Python loop, timed inside one more closed loop so the parts add up
     spent: dict[str, float] = {}
+    by_mode: dict[bool, list[float]] = {True: [], False: []}  # kernel CPU per call, avoiding?
     with (
+        kernel_by_mode(by_mode),
         timed(tick_kernel, "sense_and_control", spent),
         timed(world.neighbours, "refresh", spent),  # the sensing list only
         timed(QuadObstacleSensor, "clearance", spent),
@@ -215,6 +243,8 @@ def measure(n: int, repeats: int) -> None:
         "integrate": spent["advance"],
     }
     parts["rest"] = total - sum(parts.values())
+    k_avoid, k_track = (statistics.fmean(by_mode[m]) if by_mode[m] else 0.0 for m in (True, False))
+    k_mean = statistics.fmean(by_mode[True] + by_mode[False])
 
     # the control step on avoidance ticks, replaying the recorded states through the Python
     # wrapper (not the compiled sense-and-control call the loop makes): the variants' ratios
@@ -274,6 +304,19 @@ def measure(n: int, repeats: int) -> None:
         f"    Python loop's split (us, one instrumented loop of {ticks} ticks, "
         f"{total / ticks * 1e6:.1f} us per tick with the timers): "
         + ", ".join(f"{k} {v / ticks * 1e6:.1f}" for k, v in parts.items())
+    )
+    print(
+        f"    sense+control kernel per call (the Python loop's calls): {k_avoid * 1e6:.1f} us on "
+        f"the {len(by_mode[True])} avoidance ticks, {k_track * 1e6:.1f} us on the "
+        f"{len(by_mode[False])} others; so an avoidance tick of the compiled loop costs about "
+        f"{(tick + k_avoid - k_mean) * 1e6:.1f} us (its mean tick with the kernel's avoidance "
+        "cost in place of its mean)"
+        + (
+            f"; target <= {TICK_TARGET_US:g} us: "
+            f"{'met' if (tick + k_avoid - k_mean) * 1e6 <= TICK_TARGET_US else 'NOT met'}"
+            if n == 100
+            else ""
+        )
     )
     base = held["neither"][0]
     out = [
