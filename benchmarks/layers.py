@@ -20,7 +20,12 @@ layer first, so compilation and first-call caches are not counted):
 - quad-rotor: every layer of :data:`navstack.robots.quad.scenario.QUAD_LAYERS` on the seeded 3-D
   fields of 10 and 100 spheres and rotated boxes of ``benchmarks/quad_tick.py`` (three of them
   on the straight path), :func:`navstack.robots.quad.scenario.run_quad`, preset ``thesis_sim``,
-  the translational model, 100 Hz, seed 0. Every tick runs in the Python loop.
+  the translational model, 100 Hz, seed 0. The shared controller's ticks run in the compiled
+  loop (:mod:`navstack.robots.quad.fast`), the other layers' in the Python loop; as for the
+  unicycle, one more row runs the shared controller with the compiled loop off
+  (``run_quad(..., compiled=False)``), where its step is timed: the one compiled
+  sense-and-control call per tick (``tick_kernel.sense_and_control``, sensing included, which
+  the other layers' ``step`` leaves to the sensor).
 
 Per layer: ticks and exit status of the run, the fraction of ticks it was avoiding (ζ = 1 in
 the result: the shared controller's avoidance mode, the other layers' "intervened" flag), CPU
@@ -51,6 +56,7 @@ import numpy as np
 from cpu_timing import timed
 from quad_tick import field
 
+from navstack.robots.quad import tick_kernel
 from navstack.robots.quad.result import QuadResult
 from navstack.robots.quad.scenario import QUAD_LAYERS, QuadRunSpec, run_quad
 from navstack.robots.unicycle.loop import simulate
@@ -74,7 +80,7 @@ UNICYCLE_TARGET_US = 10.0
 QUAD_TARGET_US = 100.0
 """Quad-rotor tick target at 100 obstacles in the closed loop, us (issue 15)."""
 PYTHON_SHARED = "shared (Python loop)"
-"""Row of the unicycle's shared controller with the compiled loop off."""
+"""Row of a shared controller with the compiled loop off."""
 
 Result = SimResult | QuadResult
 
@@ -99,6 +105,10 @@ def unicycle_python_loop(spec: MapSpec, run: RunSpec) -> SimResult:
     )
 
 
+Timed = type | tuple[object, str]
+"""What a row times inside its runs: a layer class's ``step``, or ``(obj, name)``."""
+
+
 class Row:
     """One layer's runs: CPU per tick of the run and of ``step`` per round, s."""
 
@@ -108,23 +118,25 @@ class Row:
         self.calls = 0
         self.result: Result | None = None
 
-    def measure(self, owner: type, run: Callable[[], Result]) -> None:
-        """One run with ``owner.step`` timed."""
+    def measure(self, owner: Timed, run: Callable[[], Result]) -> None:
+        """One run with ``owner.step`` timed (``owner`` a class), or ``obj.name`` (``owner`` a
+        pair ``(obj, name)``)."""
+        obj, name = owner if isinstance(owner, tuple) else (owner, "step")
         spent: dict[str, float] = {}
         calls: dict[str, int] = {}
-        with timed(owner, "step", spent, calls):
+        with timed(obj, name, spent, calls):
             t0 = time.process_time()
             res = run()
             cpu = time.process_time() - t0
         n = res.ticks
         self.tick.append(cpu / n)
-        self.step.append(spent.get("step", 0.0) / n)
-        self.calls = calls.get("step", 0)
+        self.step.append(spent.get(name, 0.0) / n)
+        self.calls = calls.get(name, 0)
         self.result = res
 
 
 def rounds(
-    jobs: dict[str, tuple[type, Callable[[], Result], Callable[[], Result]]], repeats: int
+    jobs: dict[str, tuple[Timed, Callable[[], Result], Callable[[], Result]]], repeats: int
 ) -> dict[str, Row]:
     """A short warm-up run of each job (compilation, first-call caches), then ``repeats``
     rounds interleaved over the jobs (the order rotated each round)."""
@@ -168,7 +180,7 @@ def table(rows: dict[str, Row], tick_ref: str, step_ref: str, compiled: set[str]
 
 def unicycle(repeats: int) -> None:
     spec = load_map(ROOT / "maps" / "obstacle_field.yaml")
-    Job = tuple[type, Callable[[], Result], Callable[[], Result]]
+    Job = tuple[Timed, Callable[[], Result], Callable[[], Result]]
     jobs: dict[str, Job] = {}
     names = ["shared", *(n for n in LAYERS.names() if n != "shared")]
     for name in names:
@@ -207,19 +219,29 @@ def unicycle(repeats: int) -> None:
 def quad(repeats: int) -> None:
     for n in (10, 100):
         spec = field(n)
-        jobs: dict[str, tuple[type, Callable[[], Result], Callable[[], Result]]] = {}
+        jobs: dict[str, tuple[Timed, Callable[[], Result], Callable[[], Result]]] = {}
         for name in ["shared", *(m for m in QUAD_LAYERS.names() if m != "shared")]:
             run = QuadRunSpec(preset="thesis_sim", duration=60.0, layer=name)
             owner = type(QUAD_LAYERS.get(name)(spec, run))
             warm = partial(run_quad, spec, replace(run, duration=2.0))
             jobs[name] = (owner, partial(run_quad, spec, run), warm)
+        # the Python loop calls the shared controller's compiled sense-and-control step
+        # (sensing included, which the other layers' step leaves to the sensor) once per tick
+        run = QuadRunSpec(preset="thesis_sim", duration=60.0)
+        warm = partial(run_quad, spec, replace(run, duration=2.0), compiled=False)
+        jobs[PYTHON_SHARED] = (
+            (tick_kernel, "sense_and_control"),
+            partial(run_quad, spec, run, compiled=False),
+            warm,
+        )
         rows = rounds(jobs, repeats)
         print(
             f"quad-rotor on {spec.name} ({n} obstacles, thesis_sim, translational model, seed 0, "
-            f"run_quad), CPU per tick, median of {repeats} interleaved rounds (range); ratios "
-            "to the shared controller (every tick in the Python loop):"
+            f"run_quad), CPU per tick, median of {repeats} interleaved rounds (range); tick "
+            "ratios to the shared controller's (compiled loop), step ratios to its step in the "
+            "Python loop:"
         )
-        table(rows, "shared", "shared", set())
+        table(rows, "shared", PYTHON_SHARED, {"shared"})
         if n == 100:
             for name, row in rows.items():
                 tick = statistics.median(row.tick) * 1e6
