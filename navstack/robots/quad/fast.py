@@ -50,7 +50,7 @@ from navstack.sequencing.navigator import Navigator, replan_stall
 from navstack.sim.loop import Simulation, StaticGoal
 from navstack.sim.stall import stall_rule
 from navstack.world.fcl_world import NEAREST_GAP
-from navstack.world.neighbours import SLACK, NeighbourList
+from navstack.world.neighbours import SLACK
 
 if TYPE_CHECKING:
     from navstack.robots.quad.result import QuadResult
@@ -389,20 +389,6 @@ def run_ticks(
     return done
 
 
-def _list_state(nbl: NeighbourList, buf: Array) -> Array:
-    """A neighbour list's state in the ``tick_kernel.N_*`` layout (written into ``buf``)."""
-    o = nbl.origin
-    buf[T.N_VALID] = 0.0 if o is None else 1.0
-    if o is not None:
-        buf[T.N_ORIGIN : T.N_ORIGIN + 3] = o
-    buf[T.N_RADIUS] = nbl.radius
-    buf[T.N_TIME] = nbl.time
-    buf[T.N_SPEED] = nbl.max_speed
-    buf[T.N_SLACK] = SLACK
-    buf[T.N_COUNT] = nbl.count
-    return buf
-
-
 class FastLoop:
     """Drives :func:`run_ticks` for one quad-rotor run (built by its loop part).
 
@@ -520,7 +506,7 @@ class FastLoop:
                     fs, is_, st, si, ctl.params, part._mem_row,
                     self.u_plant, self.v_plant, self.u_model, self.v_model, part._deltas,
                     part._neighbour_state(), world.neighbours.indices,
-                    _list_state(world.nearest_list, self._nl), world.nearest_list.indices,
+                    T.neighbour_state(world.nearest_list, self._nl), world.nearest_list.indices,
                     tb.kind, tb.param, tb.ring, tb.verts, tb.offset,
                     world.found_distances, world.found_points, world.found_rows,
                     sensor.piece_obstacle, table.params, table.samples, table.starts,

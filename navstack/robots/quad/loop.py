@@ -44,7 +44,6 @@ from navstack.robots.quad.translational import (
 from navstack.sequencing.follower import PathFollower
 from navstack.sim.loop import GoalSource, MovingGoal, Outcome, SimConfig, Simulation, Tick
 from navstack.sim.status import ExitStatus
-from navstack.world.neighbours import SLACK
 
 Array = NDArray[np.float64]
 S = TypeVar("S")
@@ -389,16 +388,7 @@ class QuadLoop:
         sense_and_control` reads it (re-read after every refresh, whoever ran it)."""
         nbl = self.sensor.world.neighbours
         if nbl.refreshes != self._nb_seen:
-            nb = self._nb
-            o = nbl.origin
-            nb[tick_kernel.N_VALID] = 0.0 if o is None else 1.0
-            if o is not None:
-                nb[tick_kernel.N_ORIGIN : tick_kernel.N_ORIGIN + 3] = o
-            nb[tick_kernel.N_RADIUS] = nbl.radius
-            nb[tick_kernel.N_TIME] = nbl.time
-            nb[tick_kernel.N_SPEED] = nbl.max_speed
-            nb[tick_kernel.N_SLACK] = SLACK
-            nb[tick_kernel.N_COUNT] = nbl.count
+            tick_kernel.neighbour_state(nbl, self._nb)
             self._nb_seen = nbl.refreshes
         return self._nb
 

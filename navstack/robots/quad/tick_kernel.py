@@ -26,6 +26,7 @@ from navstack.kernels.jit import ieee_kernel
 from navstack.kernels.scalar import dist_rows
 from navstack.robots.quad.search_kernel import R_SIZE
 from navstack.robots.quad.shared_kernel import sensing_ball, shared_step
+from navstack.world.neighbours import SLACK, NeighbourList
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -43,6 +44,21 @@ N_SPEED = 6  # fastest obstacle, m/s
 N_SLACK = 7
 N_COUNT = 8  # candidates in the index buffer
 N_SIZE = 9
+
+
+def neighbour_state(nbl: NeighbourList, buf: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A neighbour list's state in the ``N_*`` layout, written into ``buf`` (shape
+    (``N_SIZE``,)) and returned."""
+    o = nbl.origin
+    buf[N_VALID] = 0.0 if o is None else 1.0
+    if o is not None:
+        buf[N_ORIGIN : N_ORIGIN + 3] = o
+    buf[N_RADIUS] = nbl.radius
+    buf[N_TIME] = nbl.time
+    buf[N_SPEED] = nbl.max_speed
+    buf[N_SLACK] = SLACK
+    buf[N_COUNT] = nbl.count
+    return buf
 
 
 @ieee_kernel
