@@ -45,9 +45,10 @@ from navstack.robots.quad import tick_kernel as T
 from navstack.robots.quad.laws_kernel import integrate
 from navstack.robots.quad.shared import QuadSharedController
 from navstack.robots.quad.translational import TranslationalModel, TranslationalState
+from navstack.sequencing.compiled import GOAL_FOLLOWER, compiled_goal
 from navstack.sequencing.follower import PathFollower, follow_progress, follow_step, follow_to_go
-from navstack.sequencing.navigator import Navigator, replan_stall
-from navstack.sim.loop import Simulation, StaticGoal
+from navstack.sequencing.navigator import replan_stall
+from navstack.sim.loop import Simulation
 from navstack.sim.stall import stall_rule
 from navstack.world.fcl_world import NEAREST_GAP
 from navstack.world.neighbours import SLACK
@@ -79,9 +80,6 @@ class FastPart(Protocol):
 
     def _neighbour_state(self) -> Array: ...
 
-
-GOAL_STATIC, GOAL_FOLLOWER = 0, 1
-"""Goal-source codes of :func:`run_ticks`."""
 
 # float settings (``fs``) layout
 F_DT = 0
@@ -427,22 +425,10 @@ class FastLoop:
         """Run compiled ticks from the simulation's next tick; returns how many ran."""
         if sim.status is not None:
             return 0
-        src = sim.goal_source
-        final = src.final_goal
-        if final is None:
+        goal = compiled_goal(sim.goal_source, 3)
+        if goal is None:
             return 0
-        nav = src if isinstance(src, Navigator) else None
-        inner = nav.source if nav is not None else src
-        if isinstance(inner, PathFollower):
-            if inner.path.shape[1] != 3:
-                return 0
-            kind_code = GOAL_FOLLOWER
-        elif isinstance(inner, StaticGoal) and nav is None:
-            kind_code = GOAL_STATIC
-        else:
-            return 0
-        if nav is not None and nav.pending:
-            return 0
+        kind_code, final, nav, inner = goal
         part = self.part
         world = part.sensor.world
         cfg = sim.config

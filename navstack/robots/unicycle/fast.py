@@ -40,9 +40,10 @@ from navstack.robots.unicycle import shared_kernel as sk
 from navstack.robots.unicycle.model import Unicycle, UnicycleState, se2_pose
 from navstack.robots.unicycle.shared import ControllerMemory, SharedController
 from navstack.sensors.range_sensor import RangeSensor, noisy_points
+from navstack.sequencing.compiled import GOAL_FOLLOWER, compiled_goal
 from navstack.sequencing.follower import PathFollower, follow_progress, follow_step, follow_to_go
-from navstack.sequencing.navigator import Navigator, replan_stall
-from navstack.sim.loop import Simulation, StaticGoal
+from navstack.sequencing.navigator import replan_stall
+from navstack.sim.loop import Simulation
 from navstack.sim.stall import stall_rule
 from navstack.world.neighbours import SLACK
 
@@ -66,9 +67,6 @@ class FastPart(Protocol):
     deltas: NDArray[np.float64]
     rng: np.random.Generator
 
-
-GOAL_STATIC, GOAL_FOLLOWER = 0, 1
-"""Goal-source codes of :func:`run_ticks`."""
 
 # float settings (``fs``) layout
 F_DT = 0
@@ -427,24 +425,14 @@ class FastLoop:
         """Run compiled ticks from the simulation's next tick; returns how many ran."""
         if sim.status is not None:
             return 0
-        src = sim.goal_source
-        final = src.final_goal
-        if final is None:
+        goal = compiled_goal(sim.goal_source, 2)
+        if goal is None:
             return 0
-        nav = src if isinstance(src, Navigator) else None
-        inner = nav.source if nav is not None else src
-        if isinstance(inner, PathFollower):
-            if inner.path.shape[1] != 2:
-                return 0
-            kind_code = GOAL_FOLLOWER
-        elif isinstance(inner, StaticGoal) and nav is None:
-            kind_code = GOAL_STATIC
-        else:
-            return 0
+        kind_code, final, nav, inner = goal
         part = self.part
         world = part.world
         nb = world.neighbours
-        if nb.origin is None or (nav is not None and nav.pending):
+        if nb.origin is None:
             return 0
         cfg = sim.config
         fs, is_, st, si = self.fs, self.is_, self.st, self.si
