@@ -11,21 +11,30 @@ from typing import Any
 
 @contextmanager
 def timed(
-    owner: object, name: str, spent: dict[str, float], calls: dict[str, int] | None = None
+    owner: object,
+    name: str,
+    spent: dict[str, float],
+    calls: dict[str, int] | None = None,
+    each: Callable[[tuple[Any, ...], Any, float], None] | None = None,
 ) -> Iterator[None]:
     """Accumulate the CPU time (s) of every ``owner.name`` call into ``spent[name]`` (and the
     number of calls into ``calls[name]`` if given) while active (the attribute is wrapped on
-    ``owner``, a class or a module, and restored on exit)."""
+    ``owner``, a class or a module, and restored on exit); ``each(args, result, seconds)`` is
+    called after every call that returns."""
     inner: Callable[..., Any] = getattr(owner, name)
 
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         t0 = time.process_time()
         try:
-            return inner(*args, **kwargs)
+            result = inner(*args, **kwargs)
         finally:
-            spent[name] = spent.get(name, 0.0) + time.process_time() - t0
+            seconds = time.process_time() - t0
+            spent[name] = spent.get(name, 0.0) + seconds
             if calls is not None:
                 calls[name] = calls.get(name, 0) + 1
+        if each is not None:
+            each(args, result, seconds)
+        return result
 
     setattr(owner, name, wrapper)
     try:

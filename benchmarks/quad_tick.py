@@ -41,11 +41,10 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import contextlib
 import math
 import statistics
 import time
-from collections.abc import Iterator
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -188,25 +187,16 @@ def compiled_split(
     )
 
 
-@contextlib.contextmanager
-def kernel_by_mode(out: dict[bool, list[float]]) -> Iterator[None]:
-    """While active, append the CPU time (s) of each ``tick_kernel.sense_and_control`` call to
-    ``out[True]`` when the tick it computed is in avoidance (ζ = 1), else to ``out[False]``."""
-    inner = tick_kernel.sense_and_control
+def by_mode(out: dict[bool, list[float]]) -> Callable[[tuple[Any, ...], Any, float], None]:
+    """A ``timed(..., each=)`` callback for ``tick_kernel.sense_and_control``: appends each
+    call's CPU time (s) to ``out[True]`` when the tick it computed is in avoidance (ζ = 1),
+    else to ``out[False]``; a call that stopped for a neighbour-list refresh is left out."""
 
-    def wrapper(*args: Any) -> Any:
-        t0 = time.process_time()
-        result = inner(*args)
-        spent = time.process_time() - t0
-        if result[0] != tick_kernel.NEEDS_REFRESH:  # a call that stopped for a refresh
-            out[bool(args[-1][shared_kernel.O_ZETA] == 1.0)].append(spent)
-        return result
+    def each(args: tuple[Any, ...], result: Any, seconds: float) -> None:
+        if result[0] != tick_kernel.NEEDS_REFRESH:
+            out[bool(args[-1][shared_kernel.O_ZETA] == 1.0)].append(seconds)
 
-    tick_kernel.sense_and_control = wrapper  # type: ignore[assignment]
-    try:
-        yield
-    finally:
-        tick_kernel.sense_and_control = inner
+    return each
 
 
 def measure(n: int, repeats: int) -> None:
@@ -220,10 +210,9 @@ def measure(n: int, repeats: int) -> None:
 
     # split of a tick of the Python loop, timed inside one more closed loop so the parts add up
     spent: dict[str, float] = {}
-    by_mode: dict[bool, list[float]] = {True: [], False: []}  # kernel CPU per call, avoiding?
+    modes: dict[bool, list[float]] = {True: [], False: []}  # kernel CPU per call, avoiding?
     with (
-        kernel_by_mode(by_mode),
-        timed(tick_kernel, "sense_and_control", spent),
+        timed(tick_kernel, "sense_and_control", spent, each=by_mode(modes)),
         timed(world.neighbours, "refresh", spent),  # the sensing list only
         timed(QuadObstacleSensor, "clearance", spent),
         timed(QuadLoop, "tick", spent),
@@ -243,8 +232,8 @@ def measure(n: int, repeats: int) -> None:
         "integrate": spent["advance"],
     }
     parts["rest"] = total - sum(parts.values())
-    k_avoid, k_track = (statistics.fmean(by_mode[m]) if by_mode[m] else 0.0 for m in (True, False))
-    k_mean = statistics.fmean(by_mode[True] + by_mode[False])
+    k_avoid, k_track = (statistics.fmean(modes[m]) if modes[m] else 0.0 for m in (True, False))
+    k_mean = statistics.fmean(modes[True] + modes[False])
 
     # the control step on avoidance ticks, replaying the recorded states through the Python
     # wrapper (not the compiled sense-and-control call the loop makes): the variants' ratios
@@ -307,8 +296,8 @@ def measure(n: int, repeats: int) -> None:
     )
     print(
         f"    sense+control kernel per call (the Python loop's calls): {k_avoid * 1e6:.1f} us on "
-        f"the {len(by_mode[True])} avoidance ticks, {k_track * 1e6:.1f} us on the "
-        f"{len(by_mode[False])} others; so an avoidance tick of the compiled loop costs about "
+        f"the {len(modes[True])} avoidance ticks, {k_track * 1e6:.1f} us on the "
+        f"{len(modes[False])} others; so an avoidance tick of the compiled loop costs about "
         f"{(tick + k_avoid - k_mean) * 1e6:.1f} us (its mean tick with the kernel's avoidance "
         "cost in place of its mean)"
         + (
