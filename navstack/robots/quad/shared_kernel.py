@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from navstack.kernels.jit import ieee_kernel
+from navstack.robots.quad.laws_kernel import TAU as RATE_STEP
 from navstack.robots.quad.laws_kernel import (
     accel_along,
     avoidance,
@@ -71,6 +72,10 @@ CULL_SLACK = 1e-6
 """Margin of the near obstacles' exact ball test, m: a surface point ``ε`` outside the ball
 of threshold ``c`` has a margin above ``c + ε`` (the ball of ``c + ε`` holds every point up
 to that), so 1 µm covers the rounding of a margin (~1e-14 m) many times over."""
+
+INERT_SLACK = 1e-6
+"""Margin of :func:`_inert`'s test, m/s: covers the rounding of the central differences of
+``margin_rate`` (~1e-10 m/s for margins under 100 m) many times over."""
 
 COARSE, BAND, FULL, ANY = 0, 1, 2, 3
 """Search modes of :func:`worst_point`."""
@@ -353,6 +358,41 @@ def _sticky(
 
 
 @ieee_kernel
+def _inert(prm: Array, speed: float, low: float, distance: float) -> bool:
+    """Whether a barrier row of another obstacle is satisfied by every command in the box of
+    limits, whichever of its surface points it is built at, given a lower bound ``low`` (m)
+    of the margin of every point it could be built at and a lower bound ``distance`` (m) of
+    their distance from the robot (``speed`` = ``||v||``, m/s).
+
+    The row (``shared_avoidance``) asks ``c + G · (u - δ) >= -κ g`` of ``ġ = c + G · a``
+    at a fixed point (``margin_rate``'s central differences over ``p ± τ v`` and ``v ± τ
+    e_i``, τ = ``laws_kernel.TAU``). With ``g = d - B``, ``B = ||v|| (v · e) s(e) / 2``
+    (5.2), ``s = 1 / (||U(e)|| - α)`` where the robot moves toward the point and ``s = 1 /
+    ||U(e)||`` elsewhere, ``D = min_i u_i - α`` (``P_DECEL``): ``ḋ = -(v · e) >= -||v||``;
+    the factor ``v · e`` of ``B`` only falls as the robot moves (``-(||v||² - (v · e)²) /
+    d``), which raises ``g``; ``1 / ||U(e)|| = max_i |e_i| / u_i`` is ``1 / u_min``-Lipschitz
+    in ``e``, ``e`` turns at ``<= ||v|| / d`` and ``ds / d(1 / ||U||) <= u_min² / D²``, so
+    ``B``'s change through ``s`` is at most ``||v||³ u_min / (2 D² d)``; and ``||∂B / ∂v||
+    <= ||v|| / D``, so ``|G · (u - δ)| <= ||v|| ||u_max + α|| / D``. Hence ``ġ >= -(R + T)``
+    with ``R = ||v|| (1 + ||u_max + α|| / D)`` and ``T = ||v||³ u_min / (2 D² d)`` (the
+    differences' steps counted in ``||v||`` and ``d``), and the row cannot bind where ``κ
+    g > R + T``. An inert row leaves the set of commands meeting the rows, hence the
+    command, unchanged.
+    """
+    decel = prm[P_DECEL]
+    rate = prm[P_RATE]
+    d = distance - RATE_STEP * speed
+    if not (rate > 0.0 and decel > 1e-6 and d > 0.0 and math.isfinite(low)):
+        return False
+    u_max = prm[P_UMAX : P_UMAX + 3]
+    u_min = min(abs(u_max[0]), abs(u_max[1]), abs(u_max[2]))
+    s = speed + 2.0 * RATE_STEP
+    reach = s * (1.0 + prm[P_REACH_GAIN] / decel)
+    turn = s * s * s * u_min / (2.0 * decel * decel * d)
+    return bool(rate * low > reach + turn + INERT_SLACK)
+
+
+@ieee_kernel
 def _near(
     prm: Array,
     p: Array,
@@ -363,6 +403,7 @@ def _near(
     s_count: IntArray,
     clear: Array,
     origin: Array,
+    moving: BoolArray,
     ids: IntArray,
     worst: Array,
     cache: Cache,
@@ -378,6 +419,12 @@ def _near(
     direction dependence of ``||U_k,max||``, and the band covers ``R / κ`` whenever p_n's
     margin is above ``-(R / κ + 5 cm)``. If one of them is below p_n's margin by more than
     :data:`TIE`, it becomes p_n (the previous basin was kept on a coarse comparison).
+
+    A static obstacle whose coarse margin is within ``limit`` and whose coarse lower bound
+    lies above p_n's margin and proves its row inert (:func:`_inert`) is kept at its best
+    coarse sample, unrefined: it is kept exactly when the refined point would be (that
+    margin is at most the coarse one), it cannot become p_n or the lowest margin (both are
+    at most p_n's), and its row, inert at either point, leaves the command unchanged.
     """
     n = params.shape[0]
     u_max = prm[P_UMAX : P_UMAX + 3]
@@ -408,7 +455,14 @@ def _near(
         bound = coarse_error_bound(h, speed, max(clear[c] - moved - r, 0.0), prm[P_DECEL])
         if g - bound > limit:
             continue
-        if h > 0.0:  # outside the region: refine (inside, it is exact)
+        inert = (
+            h > 0.0
+            and not moving[c]
+            and g <= limit
+            and g - bound > worst[W_MARGIN]
+            and _inert(prm, speed, g - bound, clear[c] - moved - r)
+        )
+        if h > 0.0 and not inert:  # outside the region: refine (inside, it is exact)
             pt, g, d, h = cached_search(cache, c, params[c], smp, p, v, u_max, a_max, True, 1, 1e-2)
         if g <= limit:
             _set_worst(found[m], pt, g, d, c, h)
@@ -653,8 +707,9 @@ def shared_step(
             )  # fmt: skip
         if worst[W_FOUND] != 0.0 and shared:
             worst, near = _near(
-                prm, p, v, params, samples, s_start, s_count, clear, origin, ids, worst, cache
-            )
+                prm, p, v, params, samples, s_start, s_count, clear, origin, moving, ids, worst,
+                cache,
+            )  # fmt: skip
     out = np.empty(O_SIZE)
     found = worst[W_FOUND] != 0.0
     v_o = np.zeros(3)
