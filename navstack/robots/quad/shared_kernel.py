@@ -46,6 +46,7 @@ from navstack.robots.quad.search_kernel import (
     R_CENTER,
     R_SHIFTED,
     coarse_error_bound,
+    margin_at,
     margins,
     normal_at,
     refine_from,
@@ -420,11 +421,14 @@ def _near(
     margin is above ``-(R / κ + 5 cm)``. If one of them is below p_n's margin by more than
     :data:`TIE`, it becomes p_n (the previous basin was kept on a coarse comparison).
 
-    A static obstacle whose coarse margin is within ``limit`` and whose coarse lower bound
-    lies above p_n's margin and proves its row inert (:func:`_inert`) is kept at its best
-    coarse sample, unrefined: it is kept exactly when the refined point would be (that
-    margin is at most the coarse one), it cannot become p_n or the lowest margin (both are
-    at most p_n's), and its row, inert at either point, leaves the command unchanged.
+    A static obstacle whose margins are bounded below, above p_n's margin, by a bound that
+    proves its row inert (:func:`_inert`) is not refined: by the braking ball's bound
+    (``sd - ρ`` from the ball's centre), one surface point (the nearest to that centre) with
+    a margin within ``limit`` keeps it at that point, without a search; else by its coarse
+    lower bound, a coarse margin within ``limit`` keeps it at its best coarse sample. Either
+    way it is kept exactly when its refined point would be (whose margin is at most those),
+    it cannot become p_n or the lowest margin (both at most p_n's), and its row, inert at
+    any of its points, leaves the command unchanged.
     """
     n = params.shape[0]
     u_max = prm[P_UMAX : P_UMAX + 3]
@@ -447,9 +451,23 @@ def _near(
             continue
         # every surface point with margin <= limit lies in the ball: a region wholly outside
         # it cannot be kept, whatever its search would give (CULL_SLACK: rounding)
-        sd_c, _ = signed_distance(params[c], centre)
+        sd_c, near_c = signed_distance(params[c], centre)
         if sd_c > rad + max(limit, 0.0) + CULL_SLACK:
             continue
+        # every surface point's margin is at least sd_c - rad (braking_ball): where that
+        # proves the row inert, one surface point with a margin within the limit shows the
+        # obstacle kept, and stands in for its worst point (no search)
+        least = sd_c - rad - CULL_SLACK
+        if (
+            not moving[c]
+            and least > max(worst[W_MARGIN], 0.0)
+            and _inert(prm, speed, least, clear[c] - moved - r)
+        ):
+            g_s, d_s = margin_at(p, v, speed, near_c[0], near_c[1], near_c[2], u_max, a_max)
+            if g_s <= limit:
+                _set_worst(found[m], near_c, g_s, d_s, c, 0.0)
+                m += 1
+                continue
         smp = samples[s_start[c] : s_start[c] + s_count[c]]
         pt, g, d, h = cached_search(cache, c, params[c], smp, p, v, u_max, a_max, False, 2, 5e-5)
         bound = coarse_error_bound(h, speed, max(clear[c] - moved - r, 0.0), prm[P_DECEL])
