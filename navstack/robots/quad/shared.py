@@ -45,7 +45,10 @@ The command finally goes through the velocity cut-off of section 6.1
 Only obstacles that can matter are searched: a surface point can have ``d_k - d_m,k <= c``
 only inside a ball ahead of the robot (:meth:`QuadSharedController.sensing_ball`); FCL
 (:mod:`quad_sensing`) returns the obstacles within reach of it, and each search skips the
-obstacles whose clearance bound puts them outside the ball of the state it tests.
+obstacles whose clearance bound puts them outside the ball of the state it tests. Another
+static obstacle whose row is proved unable to bind for any command in the box of limits
+(``shared_kernel._inert``: its margins bounded below, by the braking ball or its coarse
+search, with ``κ g > R + T``) keeps its row unrefined, which leaves the command unchanged.
 
 Moving obstacles (relative velocity). For an obstacle translating at constant velocity
 ``v_o`` the relative position ``p - p_o`` obeys the same double integrator as ``p``
