@@ -13,6 +13,19 @@ MAX_TIME_BUDGET = 86400.0
 then stops at once)."""
 
 
+DEFAULT_EFFORT = 200_000
+"""Default effort budget, validity checks. Measured on the bundled maps (one solve each that
+finds nothing or keeps refining, 2-core x86-64, per CPU-second): RRT through the liveness
+windows at margin 0.25 m 13,500-15,700 checks/s (140,000-168,000 in the old 10 s budget),
+RRT* 6,900 (``fig6_3``, 3-D) to 24,400 (``office``), Dubins RRT* 23,000-59,000. So no
+solve that used to stop by itself within 10 s reaches it, and the default planner's solve
+that finds nothing stops at it after about 13-15 s here."""
+
+DEFAULT_TIME_BUDGET = 120.0
+"""Default wall-clock fail-safe, s: 4x the slowest measured solve of :data:`DEFAULT_EFFORT`
+checks (RRT* in 3-D, 29 s), 8x the default planner's."""
+
+
 STATE_SPACES = ("real", "dubins", "reeds_shepp")
 """The planner's state spaces: positions, or poses joined by Dubins / Reeds-Shepp curves."""
 
@@ -34,7 +47,15 @@ class PlannerConfig:
         Longest tree edge, m, on planners that have one; ``None`` lets OMPL choose (a fifth
         of the space's extent).
     time_budget : float
-        Wall-clock limit of the solve, s.
+        Wall-clock limit of the solve, s: a fail-safe. A solve it ends reports
+        :attr:`~navstack.planning.types.StopReason.TIME`, and its plan depends on the
+        machine's speed; the effort budget is meant to end a solve first.
+    effort : int or None
+        Effort budget, validity checks: stop the solve once OMPL has asked navstack's
+        callbacks this many state and motion checks (:mod:`navstack.planning.effort`). The
+        same seed and effort give the same checks, so the same plan on any machine (for
+        single-threaded planners; the PRM family grows its roadmap in a thread and stays
+        machine-dependent). ``None``: no effort limit (the time budget decides).
     stop_at_first : bool
         Stop at the first exact solution. RRT does so by itself; for an optimizing planner
         (RRT*, PRM*, BIT*, ...) this sets the cost threshold to infinity ("any path is good
@@ -73,7 +94,8 @@ class PlannerConfig:
     algorithm: str = "rrt"
     goal_bias: float = 0.05
     range: float | None = None
-    time_budget: float = 10.0
+    time_budget: float = DEFAULT_TIME_BUDGET
+    effort: int | None = DEFAULT_EFFORT
     stop_at_first: bool = True
     iterations: int | None = None
     margin: float = 0.25
@@ -111,6 +133,9 @@ class PlannerConfig:
         r = self.turning_radius
         if r is not None and not (math.isfinite(r) and r > 0):
             raise ConfigError(f"planner turning_radius must be a positive number of m, got {r}")
+        e = self.effort
+        if e is not None and (isinstance(e, bool) or not isinstance(e, int) or e < 1):
+            raise ConfigError(f"planner effort must be a whole number of checks >= 1, got {e!r}")
         if self.iterations is not None and self.iterations < 1:
             raise ConfigError(f"planner iterations must be >= 1, got {self.iterations}")
         if self.iterations is not None and not counts_iterations(self.algorithm):

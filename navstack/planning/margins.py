@@ -18,7 +18,7 @@ from navstack.planning.config import PlannerConfig
 from navstack.planning.ompl_planner import PlanningError, ProgressCallback, hugs_bounds
 from navstack.planning.ompl_planner import plan as plan_straight
 from navstack.planning.turning import plan_turning
-from navstack.planning.types import PlanResult, PlanStatus
+from navstack.planning.types import PlanResult, PlanStatus, StopReason
 from navstack.world.fcl_world import World
 
 
@@ -28,6 +28,17 @@ def margins(config: PlannerConfig) -> list[float]:
         return [config.margin]
     m = config.margin
     return [m, m / 2, m / 4, 0.0]
+
+
+def _stopped(res: PlanResult, cfg: PlannerConfig) -> str:
+    """What ended a solve that found no exact path, in words."""
+    if res.stop is StopReason.EFFORT:
+        return f"stopped at the effort budget, {res.checks} validity checks"
+    if res.stop is StopReason.TIME:
+        return f"stopped at the time budget, {cfg.time_budget:g} s, after {res.checks} checks"
+    if res.stop is StopReason.ITERATIONS:
+        return f"stopped at {cfg.iterations} iterations, {res.checks} checks"
+    return f"the planner gave up after {res.checks} checks"
 
 
 def plan_with_margins(
@@ -84,6 +95,7 @@ def plan_with_margins(
     else:
         plan = plan_straight
     notes: list[str] = []
+    refused: list[StopReason] = []
     last: PlanResult | None = None
     tries = margins(cfg)
     for i, m in enumerate(tries):
@@ -102,7 +114,7 @@ def plan_with_margins(
                 raise
             notes.append(f"margin {m:g} m: {err}")
             continue
-        res = replace(res, margin=m, margin_notes=tuple(notes))
+        res = replace(res, margin=m, margin_notes=tuple(notes), refused_stops=tuple(refused))
         if res.status is PlanStatus.EXACT and hugs_bounds(world, res.path, start, goal, m):
             # the bounds end a run: keep the margin from them too, when a plan does
             inside = plan(
@@ -117,10 +129,18 @@ def plan_with_margins(
             )
             if inside.status is PlanStatus.EXACT:
                 note = f"margin {m:g} m from the bounds too (the first plan ran closer)"
-                res = replace(inside, margin=m, margin_notes=(*notes, note))
+                res = replace(
+                    inside,
+                    margin=m,
+                    margin_notes=(*notes, note),
+                    refused_stops=(*refused, res.stop),
+                )
+            else:
+                res = replace(res, refused_stops=(*refused, inside.stop))
         if res.status is PlanStatus.EXACT:
             return res
-        notes.append(f"margin {m:g} m: no exact path in {cfg.time_budget:g} s")
-        last = replace(res, margin_notes=tuple(notes))
+        notes.append(f"margin {m:g} m: no exact path ({_stopped(res, cfg)})")
+        refused.append(res.stop)
+        last = replace(res, margin_notes=tuple(notes), refused_stops=tuple(refused[:-1]))
     assert last is not None
     return last

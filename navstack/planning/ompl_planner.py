@@ -11,7 +11,10 @@ bindings handled here (see the project's OMPL notes):
   deterministic anyway);
 - ``bool(status)`` is also true for approximate solutions: the exact flag decides;
 - RRT* ignores the exact-solution stop: a cost threshold of infinity stops it at its first path;
-- every path and tree is copied out into numpy before the OMPL objects go out of scope.
+- every path and tree is copied out into numpy before the OMPL objects go out of scope;
+- the solve ends at the effort budget (validity checks counted by the callbacks,
+  :mod:`navstack.planning.effort`), an iteration budget, the planner's own stop, or the
+  wall-clock fail-safe, and the result says which (:class:`~navstack.planning.types.StopReason`).
 
 Motions are checked exactly (an FCL capsule swept along the segment), not by sampling, so the
 resolution setting does not matter and RRT calls the state checker on the start only.
@@ -21,7 +24,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from itertools import pairwise
 from typing import Any
 
@@ -34,14 +37,12 @@ from ompl import util as ou
 from navstack.errors import NavstackError
 from navstack.planning.algorithms import resolve, setter_name
 from navstack.planning.config import PlannerConfig
+from navstack.planning.effort import ProgressCallback, SolveBudget
 from navstack.planning.types import PlannerTree, PlanResult, PlanStatus
 from navstack.world.checks import MAX_MAGNITUDE
 from navstack.world.fcl_world import World
 
-ProgressCallback = Callable[[float, float], None]
-"""Called about every 0.25 s of a solve with (elapsed s, best path length m or NaN)."""
-
-_PROGRESS_PERIOD = 0.25
+__all__ = ["PlanningError", "ProgressCallback", "hugs_bounds", "path_is_valid", "plan"]
 
 
 class PlanningError(NavstackError):
@@ -63,13 +64,17 @@ def _path_array(path: og.PathGeometric, dim: int) -> NDArray[np.float64]:
 
 
 class _FclMotionValidator(ob.MotionValidator):  # type: ignore[misc]
-    """Exact segment check: a capsule of radius ``r + margin`` swept from ``a`` to ``b``."""
+    """Exact segment check: a capsule of radius ``r + margin`` swept from ``a`` to ``b``; each
+    check is counted in ``budget``."""
 
-    def __init__(self, si: ob.SpaceInformation, world: World, radius: float, dim: int) -> None:
+    def __init__(
+        self, si: ob.SpaceInformation, world: World, radius: float, dim: int, budget: SolveBudget
+    ) -> None:
         super().__init__(si)
-        self._world, self._radius, self._dim = world, radius, dim
+        self._world, self._radius, self._dim, self._budget = world, radius, dim, budget
 
     def checkMotion(self, a: Any, b: Any) -> bool:
+        self._budget.count()
         pa, pb = _state_tuple(a, self._dim), _state_tuple(b, self._dim)
         return bool(self._world.segment_valid(pa, pb, self._radius))
 
@@ -176,8 +181,10 @@ def plan(
     config : PlannerConfig, optional
         Algorithm and parameters (default: RRT, goal bias 0.05).
     seed : int
-        Seed of OMPL's random number generator: the same seed gives the same path (for RRT*
-        only with an ``iterations`` budget; with a time budget its iteration count varies).
+        Seed of OMPL's random number generator: the same seed (and configuration) gives the
+        same path unless the wall-clock ``time_budget`` ends the solve (the result's ``stop``
+        is then :attr:`~navstack.planning.types.StopReason.TIME`) or the planner grows its
+        roadmap in a thread (the PRM family).
     progress : callable, optional
         Called about every 0.25 s during the solve with (elapsed s, best length m or NaN).
     inset : float
@@ -187,7 +194,7 @@ def plan(
     Returns
     -------
     PlanResult
-        Status, path, tree and timings.
+        Status, path, tree, timings, what stopped the solve and its validity checks.
 
     Raises
     ------
@@ -231,18 +238,41 @@ def plan(
     ss = og.SimpleSetup(space)
     si = ss.getSpaceInformation()
 
+    algorithm = resolve(cfg.algorithm)
+
+    def best_cost() -> float:  # `planner` is bound below, before the solve calls this
+        if not hasattr(planner, "bestCost"):
+            return math.nan
+        c = float(planner.bestCost().value())
+        return c if math.isfinite(c) else math.nan
+
+    solving: list[Any] = []  # the solve's termination condition, while it runs
+
+    def terminate() -> None:
+        solving[0].terminate()
+
+    budget = SolveBudget(
+        cfg,
+        iterations=lambda: int(planner.numIterations()),
+        progress=progress,
+        best_cost=best_cost,
+        on_exhausted=terminate if algorithm.threaded else None,
+    )
+
     def state_valid(s: Any) -> bool:
+        budget.count()
         return bool(world.is_valid(_state_tuple(s, dim), r_plan))
 
     ss.setStateValidityChecker(state_valid)
-    si.setMotionValidator(_FclMotionValidator(si, world, r_plan, dim))
+    si.setMotionValidator(_FclMotionValidator(si, world, r_plan, dim, budget))
     s0, s1 = space.allocState(), space.allocState()
     for i in range(dim):
         s0[i], s1[i] = float(start[i]), float(goal[i])
     ss.setStartAndGoalStates(s0, s1, cfg.goal_tolerance)
 
-    algorithm = resolve(cfg.algorithm)
     planner = getattr(og, algorithm.ompl_class)(si)
+    if not hasattr(planner, "numIterations"):
+        budget.drop_iterations()
     if hasattr(planner, "setGoalBias"):
         planner.setGoalBias(cfg.goal_bias)
     if cfg.range is not None and hasattr(planner, "setRange"):
@@ -255,43 +285,29 @@ def plan(
         objective.setCostThreshold(ob.Cost(math.inf))  # RRT* ignores the exact-solution stop
     ss.setOptimizationObjective(objective)
     ss.setup()
-    has_cost = hasattr(planner, "bestCost")
-    counts = hasattr(planner, "numIterations")
-
-    def best_cost() -> float:
-        if not has_cost:
-            return math.nan
-        c = float(planner.bestCost().value())
-        return c if math.isfinite(c) else math.nan
-
-    t0 = time.perf_counter()
-    deadline = t0 + cfg.time_budget
-    next_report = [t0 + _PROGRESS_PERIOD]
-
-    def should_stop() -> bool:
-        now = time.perf_counter()
-        if progress is not None and now >= next_report[0]:
-            next_report[0] = now + _PROGRESS_PERIOD
-            progress(now - t0, best_cost())
-        if cfg.iterations is not None and counts and planner.numIterations() >= cfg.iterations:
-            return True
-        return now >= deadline
-
-    if algorithm.threaded or (progress is None and cfg.iterations is None):
-        # no Python call per iteration (and none from a planner's own thread: no progress)
+    if algorithm.threaded:
+        # no Python condition: the planner's thread would call it while the caller holds the
+        # interpreter (a deadlock seen with PRM*); the budget stops it through terminate()
         ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)
     else:
-        ptc = ob.PlannerTerminationCondition(should_stop)
+        ptc = ob.PlannerTerminationCondition(budget.should_stop)
     if cfg.stop_at_first and algorithm.name not in ("rrt", "rrtstar"):
         # planners that keep going after a first path (AORRTC, PRM's roadmap growth) stop at
         # it; RRT stops by itself and RRT* by its cost threshold, so theirs stays as it was
         exact_stop = ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition())
         ptc = ob.plannerOrTerminationCondition(ptc, exact_stop)
-    ss.solve(ptc)
+    solving.append(ptc)
+    t0 = time.perf_counter()
+    budget.start()
+    try:
+        ss.solve(ptc)
+    finally:
+        budget.finish()
+        solving.clear()
     planning_time = time.perf_counter() - t0
     del ptc
-
     exact = bool(ss.haveExactSolutionPath())
+    checks, stop = budget.checks, budget.outcome(exact, planning_time)
     have = bool(ss.haveSolutionPath())
     tree = _tree(si, ss, dim) if algorithm.tree else _no_tree(dim)
     empty = np.zeros((0, dim))
@@ -307,6 +323,8 @@ def plan(
             planner=cfg.algorithm,
             seed=seed,
             goal_distance=math.nan,
+            stop=stop,
+            checks=checks,
             tree=tree,
             margin=cfg.margin,
         )
@@ -333,6 +351,8 @@ def plan(
         planner=cfg.algorithm,
         seed=seed,
         goal_distance=float(np.linalg.norm(path[-1] - np.asarray(goal, dtype=float))),
+        stop=stop,
+        checks=checks,
         best_cost=cost,
         tree=tree,
         margin=cfg.margin,

@@ -25,7 +25,7 @@ PRESET_DIR = Path(__file__).resolve().parents[2] / "planners"
 """The repository's ``planners/`` folder."""
 
 _FIELDS = {f.name: f for f in dataclasses.fields(PlannerConfig)}
-_NULLABLE = {"range", "iterations", "turning_radius"}
+_NULLABLE = {"range", "iterations", "effort", "turning_radius"}
 
 
 def preset_names(directory: Path = PRESET_DIR) -> list[str]:
@@ -65,9 +65,9 @@ def _value(source: str, key: str, value: Any) -> Any:
         raise ConfigError(f"{source}: {key}: expected a number, got {value!r}")
     if "bool" in str(kind):
         raise ConfigError(f"{source}: {key}: expected true or false, got {value!r}")
-    if key == "iterations":
+    if key in ("iterations", "effort"):
         if not isinstance(value, int):
-            raise ConfigError(f"{source}: iterations: expected a whole number, got {value!r}")
+            raise ConfigError(f"{source}: {key}: expected a whole number, got {value!r}")
         return value
     if not isinstance(value, int | float) or not math.isfinite(_as_float(value)):
         raise ConfigError(f"{source}: {key}: expected a finite number, got {value!r}")

@@ -12,7 +12,9 @@ every curve keeps ``r + margin`` (each point lies within half a step of a checke
 The path handed on is the curve sampled every :data:`PATH_STEP` m as an (n, 2) polyline (the
 path follower and the sequencer take polylines), and that polyline is checked exactly, as
 straight-segment plans are (:func:`~navstack.planning.ompl_planner.path_is_valid`). The raw
-path is the planner's poses' positions; the tree's edges are drawn as chords.
+path is the planner's poses' positions; the tree's edges are drawn as chords. The effort budget
+counts the state checks (OMPL's curve validator calls the Python state checker along each
+curve), as :mod:`navstack.planning.effort` describes.
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from ompl import util as ou
 
 from navstack.planning.algorithms import resolve, setter_name
 from navstack.planning.config import PlannerConfig
+from navstack.planning.effort import SolveBudget
 from navstack.planning.ompl_planner import (
     PlanningError,
     _check_endpoint,
@@ -138,7 +141,21 @@ def plan_turning(
     ss = og.SimpleSetup(space)
     si = ss.getSpaceInformation()
 
+    algorithm = resolve(cfg.algorithm)
+
+    solving: list[Any] = []  # the solve's termination condition, while it runs
+
+    def terminate() -> None:
+        solving[0].terminate()
+
+    budget = SolveBudget(
+        cfg,
+        iterations=lambda: int(planner.numIterations()),
+        on_exhausted=terminate if algorithm.threaded else None,
+    )
+
     def state_valid(s: Any) -> bool:
+        budget.count()
         return bool(world.is_valid((s.getX(), s.getY()), r_check))
 
     ss.setStateValidityChecker(state_valid)
@@ -175,8 +192,9 @@ def plan_turning(
             return 2**31 - 1
 
     ss.setGoal(_GoalPosition(si))
-    algorithm = resolve(cfg.algorithm)
     planner = getattr(og, algorithm.ompl_class)(si)
+    if not hasattr(planner, "numIterations"):
+        budget.drop_iterations()
     if hasattr(planner, "setGoalBias"):
         planner.setGoalBias(cfg.goal_bias)
     if cfg.range is not None and hasattr(planner, "setRange"):
@@ -189,16 +207,26 @@ def plan_turning(
         objective.setCostThreshold(ob.Cost(math.inf))
     ss.setOptimizationObjective(objective)
     ss.setup()
-    ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)
+    if algorithm.threaded:  # no Python condition from a planner's own thread (see plan())
+        ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)
+    else:
+        ptc = ob.PlannerTerminationCondition(budget.should_stop)
     if cfg.stop_at_first and algorithm.name not in ("rrt", "rrtstar"):
         ptc = ob.plannerOrTerminationCondition(
             ptc, ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition())
         )
+    solving.append(ptc)
     t0 = time.perf_counter()
-    ss.solve(ptc)
+    budget.start()
+    try:
+        ss.solve(ptc)
+    finally:
+        budget.finish()
+        solving.clear()
     planning_time = time.perf_counter() - t0
     del ptc
     exact = bool(ss.haveExactSolutionPath())
+    checks, stop = budget.checks, budget.outcome(exact, planning_time)
     tree = (
         _tree(si, ss)
         if algorithm.tree
@@ -208,7 +236,7 @@ def plan_turning(
     failed = PlanResult(
         status=PlanStatus.FAILED, path=empty, raw_path=empty, simplified=False,
         planning_time=planning_time, simplify_time=0.0, vertex_count=int(tree.vertices.shape[0]),
-        planner=cfg.algorithm, seed=seed, goal_distance=math.nan,
+        planner=cfg.algorithm, seed=seed, goal_distance=math.nan, stop=stop, checks=checks,
         tree=tree, margin=cfg.margin,
     )  # fmt: skip
     if not ss.haveSolutionPath():
@@ -239,6 +267,8 @@ def plan_turning(
         planner=cfg.algorithm,
         seed=seed,
         goal_distance=float(np.linalg.norm(path[-1] - np.asarray(goal, dtype=float))),
+        stop=stop,
+        checks=checks,
         tree=tree,
         margin=cfg.margin,
     )

@@ -20,9 +20,32 @@ class PlanStatus(enum.Enum):
     EXACT = "exact"
     """A path that reaches the goal within its tolerance; every state and segment valid."""
     APPROXIMATE = "approximate"
-    """The time budget ran out; the path ends at the tree's vertex nearest the goal."""
+    """The solve stopped (effort, iteration or time budget) without an exact path; the path
+    ends at the tree's vertex nearest the goal."""
     FAILED = "failed"
     """No path at all (e.g. no valid motion out of the start)."""
+
+
+class StopReason(enum.Enum):
+    """What ended an OMPL solve.
+
+    Every reason but :attr:`TIME` is a function of the seed and the configuration alone; a
+    solve stopped by :attr:`TIME` did as much work as the machine managed in the wall-clock
+    budget, so its plan depends on the machine's speed and load.
+    """
+
+    SOLVED = "solved"
+    """The planner stopped by its own rule at a path (RRT's first exact solution, RRT*'s cost
+    threshold, OMPL's exact-solution stop)."""
+    FINISHED = "finished"
+    """The planner returned by itself without an exact path (a batch planner's batch done,
+    no valid motion out of the start)."""
+    EFFORT = "effort"
+    """The effort budget: :attr:`PlannerConfig.effort` validity checks were used."""
+    ITERATIONS = "iterations"
+    """The iteration budget :attr:`PlannerConfig.iterations` (the RRT* family)."""
+    TIME = "time"
+    """The wall-clock fail-safe :attr:`PlannerConfig.time_budget`: machine-dependent."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -91,6 +114,16 @@ class PlanResult:
         The planning margin the path keeps beyond r, m (NaN when unknown).
     margin_notes : tuple of str
         Why larger margins were not used (one line each), when the planner had to lower it.
+    stop : StopReason
+        What ended the solve that made this result.
+    checks : int
+        Validity checks (states and motions) OMPL asked of navstack's callbacks during that
+        solve: the count the effort budget is measured in.
+    refused_stops : tuple of StopReason
+        What ended each other solve this result's choice rests on, in order
+        (:func:`~navstack.planning.margins.plan_with_margins`: each larger margin that found no
+        exact path, and a plan kept off the bounds or the one it replaced); empty for a single
+        solve.
     """
 
     status: PlanStatus
@@ -103,9 +136,12 @@ class PlanResult:
     planner: str
     seed: int
     goal_distance: float
+    stop: StopReason
+    checks: int
     best_cost: float = math.nan
     margin: float = math.nan
     margin_notes: tuple[str, ...] = ()
+    refused_stops: tuple[StopReason, ...] = ()
     tree: PlannerTree = field(
         default_factory=lambda: PlannerTree(
             vertices=np.zeros((0, 2)), edges=np.zeros((0, 2), dtype=np.int64)
@@ -118,12 +154,20 @@ class PlanResult:
         return self.status is PlanStatus.EXACT
 
     @property
+    def time_limited(self) -> bool:
+        """Whether the wall clock ended this solve or a refused margin's: the plan then
+        depends on the machine's speed, not on the seed alone."""
+        return StopReason.TIME in (self.stop, *self.refused_stops)
+
+    @property
     def length(self) -> float:
         """Length of :attr:`path`, m."""
         return path_length(self.path)
 
     def to_dict(self) -> dict[str, Any]:
-        """Scalar summary (JSON-ready): status, length, times, counts, seed."""
+        """Scalar summary (JSON-ready): status, length, times, counts, seed, what stopped the
+        solve (``plan_stop``, a :class:`StopReason` value), its validity checks
+        (``plan_checks``) and whether the wall clock decided the plan (``plan_time_limited``)."""
         return {
             "planner": self.planner,
             "plan_status": self.status.value,
@@ -138,4 +182,7 @@ class PlanResult:
             "best_cost": self.best_cost,
             "planner_seed": self.seed,
             "plan_margin": self.margin,
+            "plan_stop": self.stop.value,
+            "plan_checks": self.checks,
+            "plan_time_limited": self.time_limited,
         }
