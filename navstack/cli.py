@@ -507,8 +507,13 @@ def _plan_summary(res: PlanResult) -> str:
         what = "no path"
     line = (
         f"{res.planner:>13}: {res.status.value:<11} {what}; planned in "
-        f"{1000 * res.planning_time:.1f} ms, {res.vertex_count} vertices, seed {res.seed}"
+        f"{1000 * res.planning_time:.1f} ms, {res.vertex_count} vertices, seed {res.seed}; "
+        f"stopped: {res.stop.value}, {res.checks} checks"
     )
+    if res.time_limited:  # the wall clock decided: another machine may plan differently
+        line += (
+            f"\n{'':>13}  the time budget ended a solve: this plan depends on the machine's speed"
+        )
     if res.margin_notes:  # the preset's margin was lowered: say to what, and why
         why = "; ".join(res.margin_notes)
         line += f"\n{'':>13}  planning margin {res.margin:g} m ({why})"
