@@ -1,6 +1,7 @@
-description: BIT* (batch informed trees) refining for 1 s; near-shortest paths
+description: BIT* (batch informed trees) refining for 20,000 validity checks; near-shortest paths
 algorithm: bitstar
-time_budget: 1.0
+time_budget: 10.0
+effort: 20000
 stop_at_first: false
 margin: 0.25
 goal_tolerance: 0.05

@@ -1,8 +1,9 @@
-description: RRT* refining for the whole 1 s budget (near-shortest paths; not repeatable across machines)
+description: RRT* refining for 20,000 validity checks (near-shortest paths; the same seed gives the same path on any machine)
 algorithm: rrtstar
 goal_bias: 0.05
 range: 5.0
-time_budget: 1.0
+time_budget: 10.0
+effort: 20000
 stop_at_first: false
 margin: 0.25
 goal_tolerance: 0.05
