@@ -11,8 +11,8 @@ straight segments and over Dubins curves. For each it prints the validity checks
 CPU time of the call (``time.process_time``), checks per CPU-second, and how long the default
 effort would take at that rate. Then the refining presets (``rrtstar``, ``informed_rrtstar``,
 ``sorrtstar``, ``bitstar``), which stop at an effort of their own, as loaded: the CPU time
-their effort takes on the Bug Trap and the obstacle field. CPU time is what a loaded machine does not change much; the
-wall clock is what it does.
+their effort takes on the Bug Trap and the obstacle field. CPU time is what a loaded machine
+does not change much; the wall clock is what it does.
 
 Usage::
 

@@ -1,8 +1,8 @@
 description: AORRTC (asymptotically optimal RRT-Connect), stop at the first path, simplified
 algorithm: aorrtc
 range: 5.0
-time_budget: 120.0
-effort: 200000
+time_budget: 300.0
+effort: 300000
 stop_at_first: true
 margin: 0.25
 goal_tolerance: 0.05

@@ -3,8 +3,8 @@ algorithm: rrt
 state_space: dubins
 turning_radius: null
 goal_bias: 0.05
-time_budget: 120.0
-effort: 200000
+time_budget: 300.0
+effort: 300000
 stop_at_first: true
 margin: 0.25
 goal_tolerance: 0.05

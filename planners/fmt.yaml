@@ -1,7 +1,7 @@
 description: FMT* (fast marching tree over one batch of 2000 samples), simplified
 algorithm: fmt
-time_budget: 120.0
-effort: 200000
+time_budget: 300.0
+effort: 300000
 stop_at_first: true
 margin: 0.25
 goal_tolerance: 0.05

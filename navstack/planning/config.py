@@ -13,17 +13,17 @@ MAX_TIME_BUDGET = 86400.0
 then stops at once)."""
 
 
-DEFAULT_EFFORT = 200_000
-"""Default effort budget, validity checks. Measured on the bundled maps (one solve each that
-finds nothing or keeps refining, 2-core x86-64, per CPU-second): RRT through the liveness
-windows at margin 0.25 m 13,500-15,700 checks/s (140,000-168,000 in the old 10 s budget),
-RRT* 6,900 (``fig6_3``, 3-D) to 24,400 (``office``), Dubins RRT* 23,000-59,000. So no
-solve that used to stop by itself within 10 s reaches it, and the default planner's solve
-that finds nothing stops at it after about 13-15 s here."""
+DEFAULT_EFFORT = 300_000
+"""Default effort budget, validity checks (``benchmarks/results/effort.txt``: solves that find
+nothing or keep refining, per CPU-second on a shared 2-core x86-64 machine): RRT through the
+liveness windows at margin 0.25 m, 16,600-21,000 checks/s (170,000-208,000 in the old 10 s
+budget); RRT* 10,500 (``fig6_3``, 3-D) to 19,800; Dubins RRT* 22,000-34,000. So a solve that
+used to stop by itself within 10 s stops the same way, and the default planner's solve that
+finds nothing stops at it after about 15 CPU-s here."""
 
-DEFAULT_TIME_BUDGET = 120.0
-"""Default wall-clock fail-safe, s: 4x the slowest measured solve of :data:`DEFAULT_EFFORT`
-checks (RRT* in 3-D, 29 s), 8x the default planner's."""
+DEFAULT_TIME_BUDGET = 300.0
+"""Default wall-clock fail-safe, s: 10x the slowest measured solve of :data:`DEFAULT_EFFORT`
+checks (RRT* in 3-D, about 28 CPU-s), room for a machine several times slower or loaded."""
 
 
 STATE_SPACES = ("real", "dubins", "reeds_shepp")
