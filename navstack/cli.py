@@ -155,6 +155,19 @@ def _nonnegative(text: str) -> float:
     return _number(text, strict=False)
 
 
+def _checks(text: str) -> int:
+    """A whole number of validity checks >= 1 (the planner's effort budget)."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected a whole number of checks >= 1, got {text}"
+        ) from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of checks >= 1, got {text}")
+    return v
+
+
 def _version() -> str:
     """The installed package's version (the source tree's when not installed)."""
     try:
@@ -267,7 +280,16 @@ def build_parser() -> argparse.ArgumentParser:
         help="planner preset from planners/ (or a preset .yaml file); default: rrt",
     )
     run.add_argument(
-        "--time-budget", type=_positive, default=None, help="override the preset's budget, s"
+        "--time-budget",
+        type=_positive,
+        default=None,
+        help="override the preset's wall-clock fail-safe, s",
+    )
+    run.add_argument(
+        "--effort",
+        type=_checks,
+        default=None,
+        help="override the preset's effort budget, validity checks (repeatable on any machine)",
     )
     run.add_argument(
         "--no-plan",
@@ -406,7 +428,16 @@ def build_parser() -> argparse.ArgumentParser:
     )
     plan.add_argument("--seed", type=int, default=0, help="seed of OMPL's RNG (default 0)")
     plan.add_argument(
-        "--time-budget", type=_positive, default=None, help="override the preset's budget, s"
+        "--time-budget",
+        type=_positive,
+        default=None,
+        help="override the preset's wall-clock fail-safe, s",
+    )
+    plan.add_argument(
+        "--effort",
+        type=_checks,
+        default=None,
+        help="override the preset's effort budget, validity checks (repeatable on any machine)",
     )
     plan.add_argument(
         "--out", type=path_arg, default=None, help="output folder (default: no files)"
@@ -524,6 +555,8 @@ def _preset(args: argparse.Namespace) -> PlannerConfig:
     config = load_preset(args.planner)
     if args.time_budget is not None:
         config = replace(config, time_budget=args.time_budget)
+    if args.effort is not None:
+        config = replace(config, effort=args.effort)
     return config
 
 

@@ -182,6 +182,25 @@ def test_unknown_planner_and_unreachable_goal(
     assert doc["metrics"]["status"] == "planner_failed"
 
 
+def test_plan_takes_an_effort_budget_and_says_what_stopped_it(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    walled = tmp_path / "walled.yaml"
+    walled.write_text(
+        "dimension: 2\nbounds: {low: [0, 0], high: [20, 20]}\nrobot_radius: 0.3\n"
+        "start: {position: [2, 2]}\ngoal: [15, 15]\nobstacles:\n"
+        "  - {type: box, center: [15, 12.5], size: [6, 1]}\n"
+        "  - {type: box, center: [15, 17.5], size: [6, 1]}\n"
+        "  - {type: box, center: [12.5, 15], size: [1, 6]}\n"
+        "  - {type: box, center: [17.5, 15], size: [1, 6]}\n"
+    )
+    assert main(["plan", str(walled), "--effort", "400"]) == 6
+    out = capsys.readouterr().out
+    assert "stopped: effort, 400 checks" in out  # RRT stops at the budget exactly
+    assert "margin 0.25 m: no exact path (stopped at the effort budget, 400 validity" in out
+    assert "depends on the machine" not in out
+
+
 def test_run_takes_an_avoidance_layer_by_name(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["run", str(MAPS / "fig3_1.yaml"), "--layer", "cbf", "--duration", "60"]) == 0
     assert "cbf/saturation: reached_goal" in capsys.readouterr().out
