@@ -3,7 +3,8 @@
 # below and right of the straight line, 0.8 m far to its left and above it, 1.0 m near the
 # floor (maps/liveness/window_*.yaml; liveness_quad has the 1.2 m one). Behind an RRT plan on
 # the navigation defaults; disturbance drawn within alpha per trial; the translational plant.
-# Planning dominates the cost: the margin ladder gives each margin the full 10 s; 0.25 m cannot
+# Planning dominates the cost: the margin ladder gives each margin the full effort budget (300,000
+# validity checks, repeatable; it was 10 s of wall clock, which was not); 0.25 m cannot
 # fit any of them, 0.125 m not the 0.7 m window (and RRT seldom finds the 5 cm square it leaves
 # the 0.8 m window's centre).
 # Run: navstack montecarlo experiments/montecarlo/liveness_quad_windows.yaml --workers 2

@@ -19,7 +19,7 @@ nothing or keep refining, per CPU-second on a shared 2-core x86-64 machine): RRT
 liveness windows at margin 0.25 m, 16,600-21,000 checks/s (170,000-208,000 in the old 10 s
 budget); RRT* 10,500 (``fig6_3``, 3-D) to 19,800; Dubins RRT* 22,000-34,000. So a solve that
 used to stop by itself within 10 s stops the same way, and the default planner's solve that
-finds nothing stops at it after about 15 CPU-s here."""
+finds nothing stops at it after 14-18 CPU-s here."""
 
 DEFAULT_TIME_BUDGET = 300.0
 """Default wall-clock fail-safe, s: 10x the slowest measured solve of :data:`DEFAULT_EFFORT`
