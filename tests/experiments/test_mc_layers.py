@@ -45,14 +45,19 @@ def test_specs_without_layers_keep_their_hashes() -> None:
     (``QuadAvoidanceConfig.hold_pn``), with which their reports were re-run. The slide
     (``QuadAvoidanceConfig.slide``, issue 14, on by default) stays out of the hash when off.
     Committed specs that pin ``follow: waypoints``, ``replan: false`` and (quad-rotor)
-    ``slide: false`` keep their hashes."""
-    # bug_trap_1000 was re-run with path following and replanning (its report has this hash)
-    assert load_spec(MC / "bug_trap_1000.yaml").spec_hash == "8967987d9e7c46b9"
-    assert load_spec(MC / "bug_trap_laws.yaml").spec_hash == "82f283b89e48018d"
-    assert load_spec(MC / "quad_field_1000.yaml").spec_hash == "7c21c98b8fa13b84"
+    ``slide: false`` keep their hashes. The planning effort budget changed every planning
+    preset's stop rule (``PlannerConfig.effort``, the wall clock a fail-safe), so the specs
+    that plan have new hashes; their committed reports keep the ones they were run with
+    (bug_trap_1000 8967987d9e7c46b9, bug_trap_laws 82f283b89e48018d, quad_field_1000
+    7c21c98b8fa13b84, compare_forest efe2b876fcccda89): the same plans where every solve ended
+    by the planner's own stop, as theirs did."""
+    # bug_trap_1000 was re-run with path following and replanning
+    assert load_spec(MC / "bug_trap_1000.yaml").spec_hash == "b12633e6b848dfd4"
+    assert load_spec(MC / "bug_trap_laws.yaml").spec_hash == "6fe1434e798677ef"
+    assert load_spec(MC / "quad_field_1000.yaml").spec_hash == "b354a85c356e7cc5"
     # fields added later with a default (a map's motion, a run's faults) leave hashes alone
     assert load_spec(MC / "faults_unicycle.yaml").spec_hash == "6407aaa4978060b5"
-    assert load_spec(MC / "compare_forest.yaml").spec_hash == "efe2b876fcccda89"
+    assert load_spec(MC / "compare_forest.yaml").spec_hash == "c09bde95e65465e0"
     assert load_spec(MC / "compare_quad_field.yaml").spec_hash == "ea33e86a05b26ccc"
     assert load_spec(MC / "faults_quad.yaml").spec_hash == "a197ea0b7390adef"
     spec = load_spec(MC / "bug_trap_1000.yaml")
