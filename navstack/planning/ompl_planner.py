@@ -38,7 +38,7 @@ from navstack.errors import NavstackError
 from navstack.planning.algorithms import resolve, setter_name
 from navstack.planning.config import PlannerConfig
 from navstack.planning.effort import ProgressCallback, SolveBudget
-from navstack.planning.types import PlannerTree, PlanResult, PlanStatus
+from navstack.planning.types import PlannerTree, PlanResult, PlanStatus, StopReason
 from navstack.world.checks import MAX_MAGNITUDE
 from navstack.world.fcl_world import World
 
@@ -285,29 +285,7 @@ def plan(
         objective.setCostThreshold(ob.Cost(math.inf))  # RRT* ignores the exact-solution stop
     ss.setOptimizationObjective(objective)
     ss.setup()
-    if algorithm.threaded:
-        # no Python condition: the planner's thread would call it while the caller holds the
-        # interpreter (a deadlock seen with PRM*); the budget stops it through terminate()
-        ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)
-    else:
-        ptc = ob.PlannerTerminationCondition(budget.should_stop)
-    if cfg.stop_at_first and algorithm.name not in ("rrt", "rrtstar"):
-        # planners that keep going after a first path (AORRTC, PRM's roadmap growth) stop at
-        # it; RRT stops by itself and RRT* by its cost threshold, so theirs stays as it was
-        exact_stop = ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition())
-        ptc = ob.plannerOrTerminationCondition(ptc, exact_stop)
-    solving.append(ptc)
-    t0 = time.perf_counter()
-    budget.start()
-    try:
-        ss.solve(ptc)
-    finally:
-        budget.finish()
-        solving.clear()
-    planning_time = time.perf_counter() - t0
-    del ptc
-    exact = bool(ss.haveExactSolutionPath())
-    checks, stop = budget.checks, budget.outcome(exact, planning_time)
+    planning_time, exact, checks, stop = solve_within(ss, cfg, budget, solving)
     have = bool(ss.haveSolutionPath())
     tree = _tree(si, ss, dim) if algorithm.tree else _no_tree(dim)
     empty = np.zeros((0, dim))
@@ -357,6 +335,39 @@ def plan(
         tree=tree,
         margin=cfg.margin,
     )
+
+
+def solve_within(
+    ss: og.SimpleSetup, cfg: PlannerConfig, budget: SolveBudget, solving: list[Any]
+) -> tuple[float, bool, int, StopReason]:
+    """Run the set-up solve under ``budget``'s limits (and the exact-solution stop where
+    ``cfg.stop_at_first`` needs it): ``(planning time s, exact, validity checks, stop)``.
+    ``solving`` holds the termination condition while the solve runs (the budget's
+    ``on_exhausted`` terminates it there)."""
+    algorithm = resolve(cfg.algorithm)
+    if algorithm.threaded:
+        # no Python condition: the planner's thread would call it while the caller holds the
+        # interpreter (a deadlock seen with PRM*); the budget stops it through terminate()
+        ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)
+    else:
+        ptc = ob.PlannerTerminationCondition(budget.should_stop)
+    if cfg.stop_at_first and algorithm.name not in ("rrt", "rrtstar"):
+        # planners that keep going after a first path (AORRTC, PRM's roadmap growth) stop at
+        # it; RRT stops by itself and RRT* by its cost threshold, so theirs stays as it was
+        exact_stop = ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition())
+        ptc = ob.plannerOrTerminationCondition(ptc, exact_stop)
+    solving.append(ptc)
+    t0 = time.perf_counter()
+    budget.start()
+    try:
+        ss.solve(ptc)
+    finally:
+        budget.finish()
+        solving.clear()
+    planning_time = time.perf_counter() - t0
+    del ptc
+    exact = bool(ss.haveExactSolutionPath())
+    return planning_time, exact, budget.checks, budget.outcome(exact, planning_time)
 
 
 def path_is_valid(world: World, path: NDArray[np.float64], radius: float) -> bool:

@@ -39,6 +39,7 @@ from navstack.planning.ompl_planner import (
     _in_range,
     path_is_valid,
     planning_box,
+    solve_within,
 )
 from navstack.planning.types import PlannerTree, PlanResult, PlanStatus
 from navstack.world.fcl_world import World
@@ -207,26 +208,7 @@ def plan_turning(
         objective.setCostThreshold(ob.Cost(math.inf))
     ss.setOptimizationObjective(objective)
     ss.setup()
-    if algorithm.threaded:  # no Python condition from a planner's own thread (see plan())
-        ptc = ob.timedPlannerTerminationCondition(cfg.time_budget)
-    else:
-        ptc = ob.PlannerTerminationCondition(budget.should_stop)
-    if cfg.stop_at_first and algorithm.name not in ("rrt", "rrtstar"):
-        ptc = ob.plannerOrTerminationCondition(
-            ptc, ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition())
-        )
-    solving.append(ptc)
-    t0 = time.perf_counter()
-    budget.start()
-    try:
-        ss.solve(ptc)
-    finally:
-        budget.finish()
-        solving.clear()
-    planning_time = time.perf_counter() - t0
-    del ptc
-    exact = bool(ss.haveExactSolutionPath())
-    checks, stop = budget.checks, budget.outcome(exact, planning_time)
+    planning_time, exact, checks, stop = solve_within(ss, cfg, budget, solving)
     tree = (
         _tree(si, ss)
         if algorithm.tree
