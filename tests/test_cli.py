@@ -158,6 +158,17 @@ def test_plan_verb_writes_the_plan_and_lists_presets(
     assert "rrtstar" in listing and "goal bias" in listing
 
 
+WALLED_GOAL = (
+    "dimension: 2\nbounds: {low: [0, 0], high: [20, 20]}\nrobot_radius: 0.3\n"
+    "start: {position: [2, 2]}\ngoal: [15, 15]\nobstacles:\n"
+    "  - {type: box, center: [15, 12.5], size: [6, 1]}\n"
+    "  - {type: box, center: [15, 17.5], size: [6, 1]}\n"
+    "  - {type: box, center: [12.5, 15], size: [1, 6]}\n"
+    "  - {type: box, center: [17.5, 15], size: [1, 6]}\n"
+)
+"""A map whose goal is walled in on all four sides: no plan reaches it."""
+
+
 def test_unknown_planner_and_unreachable_goal(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -165,14 +176,7 @@ def test_unknown_planner_and_unreachable_goal(
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "did you mean 'rrtstar'" in err and "known: aorrtc" in err
     walled = tmp_path / "walled.yaml"
-    walled.write_text(
-        "dimension: 2\nbounds: {low: [0, 0], high: [20, 20]}\nrobot_radius: 0.3\n"
-        "start: {position: [2, 2]}\ngoal: [15, 15]\nobstacles:\n"
-        "  - {type: box, center: [15, 12.5], size: [6, 1]}\n"
-        "  - {type: box, center: [15, 17.5], size: [6, 1]}\n"
-        "  - {type: box, center: [12.5, 15], size: [1, 6]}\n"
-        "  - {type: box, center: [17.5, 15], size: [1, 6]}\n"
-    )
+    walled.write_text(WALLED_GOAL)
     assert main(["plan", str(walled), "--time-budget", "0.3"]) == 6
     assert "approximate" in capsys.readouterr().out
     out = tmp_path / "walled-run"
@@ -186,14 +190,7 @@ def test_plan_takes_an_effort_budget_and_says_what_stopped_it(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     walled = tmp_path / "walled.yaml"
-    walled.write_text(
-        "dimension: 2\nbounds: {low: [0, 0], high: [20, 20]}\nrobot_radius: 0.3\n"
-        "start: {position: [2, 2]}\ngoal: [15, 15]\nobstacles:\n"
-        "  - {type: box, center: [15, 12.5], size: [6, 1]}\n"
-        "  - {type: box, center: [15, 17.5], size: [6, 1]}\n"
-        "  - {type: box, center: [12.5, 15], size: [1, 6]}\n"
-        "  - {type: box, center: [17.5, 15], size: [1, 6]}\n"
-    )
+    walled.write_text(WALLED_GOAL)
     assert main(["plan", str(walled), "--effort", "400"]) == 6
     out = capsys.readouterr().out
     assert "stopped: effort, 400 checks" in out  # RRT stops at the budget exactly
